@@ -5,6 +5,7 @@ Exit codes: 0 success, 1 analysis failure (model or solver), 2 usage or deck err
 
 from __future__ import annotations
 
+import inspect
 import json
 import sys
 from enum import StrEnum
@@ -354,6 +355,14 @@ def tailor(
         str, typer.Option(help="Comma-separated labels of the modes kept at their frequencies.")
     ] = "2F,3F,1T",
     steps: Annotated[int, typer.Option(min=1, help="Initial number of steps (adaptive).")] = 20,
+    rcond: Annotated[
+        float,
+        typer.Option(min=0.0,
+                     help=("Singular-value cutoff of the minimum-norm solves, relative to the "
+                           "largest: directions below it are not corrected and their "
+                           "frequency drift is reported. 0 holds every kept frequency "
+                           "exactly. 1e-3 gives the paper's Figure 5 (docs/tailoring.md).")),
+    ] = 0.0,
     rpm: RpmOpt = None,
     elements: ElementsOpt = None,
     out: OutOpt = None,
@@ -365,10 +374,12 @@ def tailor(
     Introduces the coupling --vary from 0 to --kmax and follows the smallest weighted change
     of the --free parameters (weights 1/p_ref^2) that keeps the --keep frequencies at their
     initial values: predictor (eq. 53), Newton corrector, step-size control, modes followed by
-    MAC. Writes tailor.csv, tailor.json and tailor.png. Exit 1 if the path stops early (the
-    path up to there is written, marked incomplete).
+    MAC.
 
-    Example: blade tailor decks/paper-table1.yaml --kmax 0.4GJ
+    Writes tailor.csv, tailor.json and tailor.png. Exit 1 if the path stops early (the path up
+    to there is written, marked incomplete).
+
+    Example: blade tailor decks/paper-table1.yaml --kmax 0.4GJ --rcond 1e-3
     """
     import time as _time
 
@@ -382,7 +393,7 @@ def tailor(
     try:
         d = load_deck(deck)
         result = run_tailor(d, kmax=kmax, vary=vary, free=free, keep=keep, steps=steps,
-                            rpm=rpm, elements=elements)
+                            rpm=rpm, elements=elements, rcond=rcond)
     except SelectionError as exc:
         _err.print(f"error: {exc}", markup=False)
         raise typer.Exit(EXIT_USAGE) from None
@@ -638,6 +649,38 @@ def verify_command(
                f"{len(written) - 1} plots to {images}/", markup=False)
     if n_fail:
         raise typer.Exit(EXIT_FAILURE)
+
+
+def _reflow(doc: str | None) -> str | None:
+    """A command docstring with the line breaks inside each paragraph removed.
+
+    Typer keeps single line breaks of a help text, so a docstring wrapped at 100 columns came
+    out ragged at other terminal widths; paragraphs (blank-line separated) stay, and a line
+    that starts a list item ("-", "*") or is indented keeps its break.
+    """
+    if not doc:
+        return doc
+    out = []
+    for para in inspect.cleandoc(doc).split("\n\n"):
+        lines = para.split("\n")
+        joined = [lines[0]]
+        for line in lines[1:]:
+            if line.startswith((" ", "-", "*", "\b")) or joined[-1].startswith("\b"):
+                joined.append(line)
+            else:
+                joined[-1] = f"{joined[-1]} {line.strip()}"
+        out.append("\n".join(joined))
+    return "\n\n".join(out)
+
+
+def _reflow_help(*apps: typer.Typer) -> None:
+    for a in apps:
+        for info in a.registered_commands:
+            if info.help is None and info.callback is not None:
+                info.help = _reflow(info.callback.__doc__)
+
+
+_reflow_help(app, import_app, export_app)
 
 
 def main() -> None:

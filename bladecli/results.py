@@ -389,8 +389,12 @@ class TailorPoint:
         table_per_rev: frequency of every followed mode (the modes up to the highest kept one,
             by their labels at the initial design), tailored design, /rev.
         unchanged_per_rev: the same modes for the design with Delta p = 0 at the same K, /rev.
-        drift: largest relative deviation of a kept frequency from its initial value.
+        drift: largest relative deviation of a kept frequency from its initial value (at
+            solver tolerance for an exact path; with rcond > 0 the uncorrected part).
         mac: smallest MAC of a kept mode with itself at the previous point.
+        conditioning: smallest over largest singular value of the scaled sensitivity matrix
+            A~ = A diag(p_ref) at the point, the square root of 1 / cond(A W^-1 A^T).
+        rank: directions of A~ the corrector holds (every kept mode when rcond = 0).
     """
 
     K: float
@@ -401,6 +405,8 @@ class TailorPoint:
     unchanged_per_rev: tuple[float, ...]
     drift: float
     mac: float
+    conditioning: float = 1.0
+    rank: int = 0
 
 
 @dataclass(frozen=True)
@@ -429,6 +435,9 @@ class TailorResult:
         complete: True when the path reached kmax; otherwise ``reason`` says why it stopped.
         corrector_iterations: Newton iterations over the whole path. solves: eigen-solves.
         elements: mesh used.
+        rcond: singular-value cutoff of the minimum-norm solves (0: every kept frequency held
+            exactly).
+        warnings: what the user should know about the path (e.g. an ill-conditioned problem).
     """
 
     name: str
@@ -449,6 +458,8 @@ class TailorResult:
     corrector_iterations: int
     solves: int
     elements: int
+    rcond: float = 0.0
+    warnings: tuple[str, ...] = ()
 
 
 # --- Richardson extrapolation over meshes (issue 9) ---------------------------------------------

@@ -172,7 +172,7 @@ def _run_tailor(deck: Deck, options: TailorOptions) -> TailorResult:
 
     return run_tailor(deck, kmax=options.kmax, vary=options.vary, free=",".join(options.free),
                       keep=",".join(options.keep), steps=options.steps, rpm=options.rpm,
-                      elements=options.elements)
+                      elements=options.elements, rcond=options.rcond)
 
 
 def _tailor_problem(result: TailorResult) -> str | None:

@@ -25,6 +25,7 @@ def run_tailor(
     steps: int = 20,
     rpm: float | None = None,
     elements: int | None = None,
+    rcond: float = 0.0,
     progress: Callable[[float], None] | None = None,
 ) -> TailorResult:
     """Minimum-norm tailoring path of the deck's blade (defaults are the paper's).
@@ -40,12 +41,14 @@ def run_tailor(
         steps: initial number of continuation steps.
         rpm: rotor speed, rev/min; defaults to the deck's.
         elements: override of ``mesh.elements``.
+        rcond: singular-value cutoff of the minimum-norm solves (0: hold every kept frequency
+            exactly; see `bladecli.solvers.continuation.Tailor`).
         progress: called with the fraction of the path done.
 
     Raises:
         SelectionError: unknown parameter or mode, invalid ``kmax`` or ``steps``.
     """
     spec = to_spec(deck, elements=elements)
-    problem = Tailor(spec, vary=vary, free=free, keep=keep, rpm=rpm)
+    problem = Tailor(spec, vary=vary, free=free, keep=keep, rpm=rpm, rcond=rcond)
     k = parse_kmax(kmax, spec, problem.vary)
     return tailor_path(problem, k, steps=steps, progress=progress)

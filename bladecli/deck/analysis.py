@@ -231,6 +231,14 @@ class TailorOptions(_Model):
         description="Labels of the modes kept at their initial frequencies",
     )
     steps: Integer = Field(default=20, ge=1, description="Initial number of steps, no unit")
+    rcond: Number = Field(
+        default=0.0, ge=0, lt=1,
+        description=(
+            "Singular-value cutoff of the minimum-norm solves relative to the largest, no unit; "
+            "0 holds every kept frequency exactly, 1e-3 leaves nearly dependent directions "
+            "uncorrected (docs/tailoring.md)"
+        ),
+    )
     rpm: Number | None = Field(
         default=None, ge=0, description="Rotor speed, rev/min; default the deck's rotor.rpm"
     )

@@ -28,14 +28,14 @@ def tailor_csv_text(result: TailorResult) -> str:
     head += [f"delta_{p}" for p in result.free] + [f"delta_{p}_rel" for p in result.free]
     head += [f"frequency_per_rev_{k}" for k in result.keep]
     head += [f"unchanged_per_rev_{k}" for k in result.table_labels]
-    head += ["drift"]
+    head += ["drift", "conditioning", "rank"]
     w.writerow(head)
     for pt in result.path:
         row = [f"{pt.K:.10g}", f"{_k_over_gj(result, pt.K):.10g}"]
         row += [f"{v:.10g}" for v in pt.delta] + [f"{v:.10g}" for v in pt.delta_rel]
         row += [f"{v:.10g}" for v in pt.frequency_per_rev]
         row += [f"{v:.10g}" for v in pt.unchanged_per_rev]
-        row += [f"{pt.drift:.3e}"]
+        row += [f"{pt.drift:.3e}", f"{pt.conditioning:.4e}", str(pt.rank)]
         w.writerow(row)
     return buf.getvalue()
 
@@ -58,6 +58,8 @@ def tailor_document(result: TailorResult, deck: str, *, seconds: float | None = 
         "GJ_ref": result.gj_ref,
         "complete": result.complete,
         "reason": result.reason,
+        "rcond": result.rcond,
+        "warnings": list(result.warnings),
         "table": [
             {"label": r.label, "initial": r.initial, "unchanged": r.unchanged,
              "min_norm": r.min_norm}
@@ -75,6 +77,8 @@ def tailor_document(result: TailorResult, deck: str, *, seconds: float | None = 
                                               strict=True)),
                 "drift": pt.drift,
                 "mac": pt.mac,
+                "conditioning": pt.conditioning,
+                "rank": pt.rank,
             }
             for pt in result.path
         ],
@@ -84,19 +88,20 @@ def tailor_document(result: TailorResult, deck: str, *, seconds: float | None = 
             "corrector_iterations": result.corrector_iterations,
             "eigen_solves": result.solves,
             "max_drift": max(pt.drift for pt in result.path),
+            "min_conditioning": min(pt.conditioning for pt in result.path),
             "seconds": seconds,
         },
     }
 
 
+def _title(result: TailorResult) -> str:
+    kk = _k_over_gj(result, result.kmax)
+    return f"{result.name}: {result.vary} = {kk:.3g} GJ at {result.rpm:.4g} RPM"
+
+
 def table2(result: TailorResult) -> Table:
     """Rich table in the layout of the paper's Table 2 (/rev)."""
-    kk = _k_over_gj(result, result.kmax)
-    t = Table(
-        title=escape(f"{result.name}: {result.vary} = {kk:.3g} GJ at {result.rpm:.4g} RPM"),
-        title_justify="left", box=box.SIMPLE_HEAD, pad_edge=False,
-        caption="frequencies /rev; * kept at the initial value", caption_justify="left",
-    )
+    t = Table(box=box.SIMPLE_HEAD, pad_edge=False)
     t.add_column("mode")
     t.add_column("initial", justify="right")
     t.add_column("Δp = 0", justify="right")
@@ -110,16 +115,31 @@ def table2(result: TailorResult) -> Table:
 
 def print_tailor(console: Console, result: TailorResult) -> None:
     """Print Table 2, the parameter changes at the end of the path and the path status."""
+    console.print(_title(result), markup=False)
     console.print(table2(result))
+    console.print("frequencies /rev; * kept at the initial value", markup=False)
     last = result.path[-1]
     changes = ", ".join(f"{p} {100 * v:+.2f}%" for p, v in zip(result.free, last.delta_rel,
                                                                 strict=True))
     console.print(f"changes at {result.vary} = {last.K:.6g}: {changes}", markup=False)
     drift = max(pt.drift for pt in result.path)
+    cond = min(pt.conditioning for pt in result.path)
     console.print(
         f"{len(result.path) - 1} steps, {result.corrector_iterations} corrector iterations, "
-        f"largest drift of a kept frequency {drift:.1e}", markup=False,
+        f"largest drift of a kept frequency {drift:.1e}, smallest singular-value ratio "
+        f"{cond:.1e}", markup=False,
     )
+    if result.rcond > 0.0:
+        dropped = len(result.keep) - min(pt.rank for pt in result.path)
+        off = ", ".join(f"{k} {f - t:+.4f}" for k, f, t in zip(
+            result.keep, last.frequency_per_rev, result.target_per_rev, strict=True))
+        console.print(
+            f"--rcond {result.rcond:g}: {dropped} direction(s) below the cutoff left "
+            f"uncorrected; kept frequencies minus initial at the end (/rev): {off}",
+            markup=False,
+        )
+    for text in result.warnings:
+        console.print(f"[bold yellow]warning:[/bold yellow] {escape(text)}")
     if not result.complete:
         console.print(f"[bold red]path incomplete:[/bold red] {escape(result.reason or '')}")
 
@@ -138,7 +158,9 @@ def tailor_png(result: TailorResult) -> bytes:
     a1.axhline(0.0, color="k", lw=0.6)
     a1.set_xlabel(f"{result.vary} / GJ")
     a1.set_ylabel(r"$\Delta p / p_{ref}$")
-    a1.set_title("Minimum-norm parameter changes (paper Figure 5)", fontsize=10)
+    how = (f"truncated pseudo-inverse, rcond {result.rcond:g}" if result.rcond > 0.0
+           else "every kept frequency held exactly")
+    a1.set_title(f"Minimum-norm parameter changes (paper Figure 5)\n{how}", fontsize=10)
     a1.grid(True, alpha=0.3)
     a1.legend(fontsize=9)
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]

@@ -76,6 +76,11 @@ RANK_RTOL = 1.0e-8
 relative to the largest one and to the highest kept frequency, below which A W^-1 A^T counts
 as singular."""
 
+ILL_CONDITIONED = 1.0e-3
+"""Below this ratio of the smallest to the largest singular value of A~, an exact path (rcond 0)
+carries a warning: the free parameters barely move the kept frequencies independently, so the
+exact path is decided by weak terms and can need large changes (docs/tailoring.md)."""
+
 
 class PathStopError(BladeError):
     """The path cannot go on (non-physical design, singular system, lost mode)."""
@@ -152,6 +157,11 @@ class Tailor:
         keep: labels of the modes to keep at their initial frequencies.
         rpm: rotor speed, rev/min (default: the deck's).
         extra: modes computed beyond the highest followed one (for the MAC pairing).
+        rcond: relative singular-value cutoff of the minimum-norm solves (eq. 52 as a
+            pseudo-inverse). 0 holds every kept frequency exactly (the path stops if A W^-1 A^T
+            is singular). With rcond > 0 the directions of A~ whose singular value is below
+            rcond times the largest are not corrected: the combination of kept frequencies they
+            stand for is left to drift (reported as ``drift``), every other one is held.
     """
 
     def __init__(
@@ -163,8 +173,12 @@ class Tailor:
         keep: str | Sequence[str] = "2F,3F,1T",
         rpm: float | None = None,
         extra: int = 4,
+        rcond: float = 0.0,
     ) -> None:
         self.spec = spec
+        self.rcond = float(rcond)
+        if not (np.isfinite(self.rcond) and 0.0 <= self.rcond < 1.0):
+            raise SelectionError(f"--rcond must be in [0, 1), got {rcond}")
         self.vary = parse_parameters([vary])[0] if not isinstance(vary, Parameter) else vary
         self.free = parse_parameters(free)
         if any(p.label == self.vary.label for p in self.free):
@@ -294,17 +308,46 @@ class Tailor:
         """Eq. 53 in scaled variables: (dq/dK (n_free,), scaled A~ (n_keep, n_free)).
 
         Raises:
-            PathStopError: A~ rank-deficient (A W^-1 A^T singular).
+            PathStopError: A~ rank-deficient (A W^-1 A^T singular) and rcond = 0.
         """
         S = self.sensitivities(state, (self.vary, *self.free))
         b = S[:, 0]
         At = S[:, 1:] * self.p_ref[None, :]
-        self._check_rank(At)
-        dq = -np.linalg.lstsq(At, b, rcond=None)[0]
-        return dq, At
+        dq, _ = self.min_norm(At, b)
+        return -dq, At
 
-    def _check_rank(self, At: np.ndarray) -> None:
-        sv = np.linalg.svd(At, compute_uv=False)
+    def scaled_sensitivities(self, state: _State) -> np.ndarray:
+        """A~ = A diag(p_ref) at a design: rad/s per unit relative change of each parameter."""
+        return self.sensitivities(state, self.free) * self.p_ref[None, :]
+
+    def min_norm(self, At: np.ndarray, rhs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Minimum-norm solution of A~ q = rhs (eq. 52 in scaled variables) by SVD.
+
+        With rcond = 0 this is W^-1 A^T (A W^-1 A^T)^-1 rhs exactly (A~ must have full row
+        rank); with rcond > 0 it is the truncated pseudo-inverse, the directions of A~ below
+        rcond times its largest singular value dropped.
+
+        Returns:
+            (q, U_k): the solution and the left singular vectors kept (n_keep, k), whose span
+            is the part of the kept frequencies that the step controls.
+
+        Raises:
+            PathStopError: rcond = 0 and A~ rank-deficient, or no direction above the cutoff.
+        """
+        U, sv, Vt = np.linalg.svd(At, full_matrices=False)
+        if self.rcond == 0.0:
+            self._check_rank(sv)
+            k = sv.size
+        else:
+            k = int(np.count_nonzero(sv > self.rcond * sv[0])) if sv.size else 0
+            if k == 0:
+                raise PathStopError("no direction of the scaled sensitivity matrix is above "
+                                    f"--rcond {self.rcond:g}: nothing can be held")
+        Uk = U[:, :k]
+        q = Vt[:k].T @ ((Uk.T @ rhs) / sv[:k])
+        return q, Uk
+
+    def _check_rank(self, sv: np.ndarray) -> None:
         # relative to the largest singular value and to the frequencies themselves (rad/s per
         # unit relative change), so that a column of round-off is not mistaken for a direction
         floor = RANK_RTOL * max(float(sv[0]) if sv.size else 0.0, float(self.target.max()))
@@ -312,7 +355,7 @@ class Tailor:
             raise PathStopError(
                 "A W^-1 A^T is singular: the free parameters cannot move the kept frequencies "
                 f"independently (singular values of the scaled sensitivity matrix: "
-                f"{', '.join(f'{v:.3g}' for v in sv)})"
+                f"{', '.join(f'{v:.3g}' for v in sv)}); --rcond leaves such directions free"
             )
 
     def correct(self, K: float, q: np.ndarray, previous: _State, At: np.ndarray, tol: float,
@@ -337,13 +380,18 @@ class Tailor:
             r = self.kept_omega(state) - self.target
             if np.max(np.abs(r) / self.target) <= tol:
                 return state, it
+            if it > 0 or self.rcond > 0.0:
+                At = self.scaled_sensitivities(state)
+            dq, Uk = self.min_norm(At, r)
+            if self.rcond > 0.0:
+                # only the controlled part of the residual must vanish (Gauss-Newton on the
+                # retained directions); the dropped part is the drift the user accepted
+                held = Uk @ (Uk.T @ r)
+                if np.max(np.abs(held) / self.target) <= tol:
+                    return state, it
             if it == max_iter:
                 break
-            if it > 0:
-                At = self.sensitivities(state, self.free) * self.p_ref[None, :]
-            self._check_rank(At)
-            dq = -np.linalg.lstsq(At, r, rcond=None)[0]
-            state = self.evaluate(K, state.q + dq, state)
+            state = self.evaluate(K, state.q - dq, state)
         raise _NoConvergenceError("the corrector did not converge")
 
 
@@ -355,6 +403,8 @@ def _point(t: Tailor, state: _State, unchanged: _State) -> TailorPoint:
     w = state.sol.omega2
     per_rev = np.sqrt(np.maximum(w, 0.0)) / t.omega
     wu = np.sqrt(np.maximum(unchanged.sol.omega2, 0.0)) / t.omega
+    sv = np.linalg.svd(t.scaled_sensitivities(state), compute_uv=False)
+    rank = sv.size if t.rcond == 0.0 else int(np.count_nonzero(sv > t.rcond * sv[0]))
     return TailorPoint(
         K=state.K,
         delta=tuple(float(v) for v in state.q * t.p_ref),
@@ -364,6 +414,34 @@ def _point(t: Tailor, state: _State, unchanged: _State) -> TailorPoint:
         unchanged_per_rev=tuple(float(wu[j]) for j in unchanged.table_idx),
         drift=float(np.max(np.abs(t.kept_omega(state) - t.target) / t.target)),
         mac=state.keep_mac,
+        conditioning=float(sv[-1] / sv[0]) if sv.size and sv[0] > 0 else 0.0,
+        rank=rank,
+    )
+
+
+def conditioning_warning(t: Tailor, state: _State) -> str | None:
+    """A warning when A~ at ``state`` is ill-conditioned and the path holds everything exactly.
+
+    Names the kept modes that the weakest direction mixes (its left singular vector), e.g.
+    "2F and 3F" when uniform m and EIy move the flap frequencies through EIy/m only.
+    """
+    At = t.scaled_sensitivities(state)
+    U, sv, _ = np.linalg.svd(At, full_matrices=False)
+    if not sv.size or sv[0] <= 0.0:
+        return None
+    ratio = float(sv[-1] / sv[0])
+    if t.rcond > 0.0 or ratio >= ILL_CONDITIONED:
+        return None
+    u = U[:, -1]
+    modes = [k for k, c in zip(t.keep, u, strict=True) if abs(c) >= 0.1 * np.abs(u).max()]
+    which = " and ".join(modes) if len(modes) <= 2 else ", ".join(modes)
+    return (
+        f"the kept frequencies are nearly dependent for these free parameters: the smallest "
+        f"singular value of the scaled sensitivity matrix is {ratio:.1e} of the largest at "
+        f"{t.vary.label} = {state.K:.6g} (the weak direction mixes {which}). An exact path is "
+        f"then decided by weak terms and can need large changes; --rcond 1e-3 leaves that "
+        f"direction uncorrected (its frequency drift is reported), or free a parameter that "
+        f"separates these modes, e.g. a span range (docs/tailoring.md)."
     )
 
 
@@ -398,6 +476,7 @@ def tailor_path(
     state = t.start
     unchanged = t.start
     points = [_point(t, state, unchanged)]
+    worst_state, worst_point = state, points[0]
     h = kmax / steps
     h_max = 4.0 * abs(kmax) / steps
     reason: str | None = None
@@ -447,6 +526,8 @@ def tailor_path(
             break
         state, unchanged = new, unchanged_new
         points.append(_point(t, state, unchanged))
+        if points[-1].conditioning < worst_point.conditioning:
+            worst_state, worst_point = state, points[-1]
         if progress is not None:
             progress(min(abs(state.K / kmax), 1.0))
         if its <= 2:
@@ -454,6 +535,11 @@ def tailor_path(
         elif its >= 4:
             h *= 0.7
     complete = reason is None
+    warnings = []
+    if t.rcond == 0.0 and worst_point.conditioning < ILL_CONDITIONED:
+        text = conditioning_warning(t, worst_state)
+        if text:
+            warnings.append(text)
     last = points[-1]
     initial = points[0]
     rows = tuple(
@@ -481,4 +567,6 @@ def tailor_path(
         corrector_iterations=corrector_iters,
         solves=solves,
         elements=t.mesh.n_elements,
+        rcond=t.rcond,
+        warnings=tuple(warnings),
     )
