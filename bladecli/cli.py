@@ -361,7 +361,8 @@ def tailor(
                      help=("Singular-value cutoff of the minimum-norm solves, relative to the "
                            "largest: directions below it are not corrected and their "
                            "frequency drift is reported. 0 holds every kept frequency "
-                           "exactly. 1e-3 gives the paper's Figure 5 (docs/tailoring.md).")),
+                           "exactly. With 1e-3, decks/paper-table1.yaml follows the paper's "
+                           "Figure 5 (docs/tailoring.md).")),
     ] = 0.0,
     rpm: RpmOpt = None,
     elements: ElementsOpt = None,
@@ -410,6 +411,11 @@ def tailor(
     written = _write_outputs(folder, texts, "tailor.png", png)
     if json_out:
         sys.stdout.write(tables.to_json_text(doc))
+        # stdout is the document; what a reader must not miss also goes to stderr
+        for text in result.warnings:
+            _err.print(f"warning: {text}", markup=False, style="yellow")
+        if not result.complete:
+            _err.print(f"path incomplete: {result.reason}", markup=False)
     else:
         writers.print_tailor(_out, result)
         _out.print(f"wrote {written} to {folder}/")

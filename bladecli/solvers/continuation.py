@@ -11,10 +11,19 @@ direction is eq. 53,
     d(Delta p)/dK = -W^-1 A^T (A W^-1 A^T)^-1 b.
 
 In the scaled variables q_i = Delta p_i / p_ref,i (so that W becomes the identity), with
-A~ = A diag(p_ref), this is the minimum-norm least-squares solution q' = -pinv(A~) b, computed
-by SVD (``numpy.linalg.lstsq``) rather than by forming A W^-1 A^T: the flap rows of A~ are
-nearly parallel (flap frequencies depend mostly on EIy/m) and forming the product would square
-the condition number.
+A~ = A diag(p_ref), this is the minimum-norm solution q' = -pinv(A~) b, computed from the SVD
+of A~ (`Tailor.min_norm`) rather than by forming A W^-1 A^T: the flap rows of A~ are nearly
+parallel (flap frequencies depend mostly on EIy/m) and forming the product would square the
+condition number.
+
+``rcond`` (``--rcond``) chooses between two well-defined problems. With ``rcond = 0`` (default)
+every kept frequency is held exactly and the path is the solution of eq. 53; a rank-deficient
+A~ stops it. With ``rcond > 0`` the pseudo-inverse is truncated: directions of A~ whose singular
+value is below ``rcond`` times the largest are neither predicted nor corrected, so the kept
+frequencies may drift along them (the drift is measured and reported) in exchange for not
+spending large parameter changes on a combination the free parameters barely control. When
+the exact path meets a ratio of singular values below `ILL_CONDITIONED` it carries a warning
+naming the modes of the weak direction (docs/tailoring.md, "Figure 5").
 
 The paper integrates eq. 53 only. Here each step is
 
@@ -23,7 +32,8 @@ The paper integrates eq. 53 only. Here each step is
    integrated to second order and does not only stay on the constraint manifold;
 2. a **corrector**: at the new K, Newton iterations with the minimum-norm correction
    q <- q - pinv(A~) (omega - omega_target), same weights, until every kept frequency is within
-   ``tol`` (relative) of its initial value; A~ is re-evaluated at every iteration;
+   ``tol`` (relative) of its initial value (with ``rcond > 0``: the part of the residual in the
+   retained directions); A~ is re-evaluated at every iteration;
 3. **step-size control**: a step whose corrector does not converge in ``max_corrector`` iterations,
    or whose modes cannot be followed, is halved; easy steps grow the next one.
 

@@ -145,3 +145,25 @@ def test_help_has_examples() -> None:
     for cmd in ("modes", "check", "schema"):
         res = runner.invoke(app, [cmd, "--help"])
         assert res.exit_code == 0 and "Example" in res.output
+
+
+def test_help_paragraphs_reflow() -> None:
+    """Command docstrings are wrapped at 100 columns in the source; --help re-wraps them to the
+    terminal, so line breaks inside a paragraph are removed (list items and blocks stay)."""
+    from bladecli.cli import _reflow
+
+    doc = """Title line.
+
+    First paragraph, wrapped
+    in the source.
+
+    - item one
+    - item two
+      continued
+    """
+    assert _reflow(doc) == ("Title line.\n\nFirst paragraph, wrapped in the source.\n\n"
+                            "- item one\n- item two\n  continued")
+    wide = runner.invoke(app, ["tailor", "--help"], env={"COLUMNS": "200"})
+    assert wide.exit_code == 0
+    assert ("follows the smallest weighted change of the --free parameters (weights 1/p_ref^2) "
+            "that keeps") in wide.output

@@ -81,3 +81,57 @@ def test_incomplete_tailor_case_fails_blade_run_but_keeps_files(tmp_path: Path) 
     assert case["status"] == "failed" and "incomplete" in case["error"]
     doc = json.loads((tmp_path / "out" / "too_far" / "tailor.json").read_text())
     assert doc["complete"] is False
+
+
+def test_rcond_option_json_keys_and_terminal(tmp_path: Path) -> None:
+    res = runner.invoke(app, ["tailor", DECK, "--kmax", "0.2GJ", "--steps", "4", "--rcond",
+                              "1e-3", "--no-plot", "--out", str(tmp_path)])
+    assert res.exit_code == 0, res.output
+    assert "--rcond 0.001: 1 direction(s) below the cutoff left uncorrected" in res.output
+    doc = json.loads((tmp_path / "tailor.json").read_text())
+    assert doc["rcond"] == 1e-3 and doc["warnings"] == []
+    assert all(pt["rank"] == 2 for pt in doc["path"])
+    assert 0.0 < doc["solver"]["min_conditioning"] < 1e-3
+    assert 0.0 < doc["solver"]["max_drift"] < 2e-3
+    head = (tmp_path / "tailor.csv").read_text().splitlines()[0]
+    assert head.endswith(",drift,conditioning,rank")
+
+
+def test_exact_path_warns_on_ill_conditioning(tmp_path: Path) -> None:
+    res = runner.invoke(app, ["tailor", DECK, "--kmax", "0.2GJ", "--steps", "4", "--no-plot",
+                              "--json", "--out", str(tmp_path)])
+    assert res.exit_code == 0, res.output
+    doc = json.loads(res.stdout)
+    assert doc["rcond"] == 0.0 and doc["solver"]["max_drift"] <= 1e-8
+    assert len(doc["warnings"]) == 1 and "2F and 3F" in doc["warnings"][0]
+    assert "warning: the kept frequencies are nearly dependent" in res.stderr
+
+
+def test_bad_rcond_exit_2_nothing_written(tmp_path: Path) -> None:
+    for value, expect in (("-1", "greater than or equal to 0"), ("1.5", "[0, 1)"),
+                          ("lots", "valid number")):
+        res = runner.invoke(app, ["tailor", DECK, "--rcond", value, "--no-plot",
+                                  "--out", str(tmp_path / "o")])
+        assert res.exit_code == 2, (value, res.output)
+        assert expect in res.output and "Traceback" not in res.output
+        assert not (tmp_path / "o").exists()
+
+
+def test_rcond_in_an_analysis_case(tmp_path: Path) -> None:
+    import yaml
+
+    deck = yaml.safe_load(Path(DECK).read_text())
+    deck["analysis"] = [{"name": "figure5", "kind": "tailor",
+                         "options": {"kmax": "0.1GJ", "steps": 2, "plot": False,
+                                     "rcond": 1e-3}}]
+    path = tmp_path / "fig5.yaml"
+    path.write_text(yaml.safe_dump(deck))
+    res = runner.invoke(app, ["run", str(path), "--out", str(tmp_path / "out")])
+    assert res.exit_code == 0, res.output
+    doc = json.loads((tmp_path / "out" / "figure5" / "tailor.json").read_text())
+    assert doc["rcond"] == 1e-3
+    deck["analysis"][0]["options"]["rcond"] = 2
+    path.write_text(yaml.safe_dump(deck))
+    res = runner.invoke(app, ["run", str(path), "--out", str(tmp_path / "bad")])
+    assert res.exit_code == 2, res.output
+    assert "rcond" in res.output and "Traceback" not in res.output

@@ -66,14 +66,85 @@ def test_kept_frequencies_at_every_accepted_point(path) -> None:
     assert pytest.approx(0.4 * path.gj_ref) == path.path[-1].K
 
 
-def test_figure5_mass_down_flap_stiffness_up(path) -> None:
-    """The part of Figure 5 our path reproduces: m goes down and EIy up, by similar amounts.
-
-    (Jx and GJ go down on our path where the paper's go up: see docs/tailoring.md.)
-    """
+def test_exact_path_is_ill_conditioned_and_says_so(path) -> None:
+    """The paper's problem, held exactly: m down and EIy up by similar amounts, as in Figure 5,
+    but Jx and GJ down (docs/tailoring.md, "Figure 5"). The reason is measured and reported:
+    uniform m and EIy move the flap frequencies through EIy/m only, so A~ is nearly singular
+    (smallest / largest singular value about 2e-4) and its weak direction mixes 2F and 3F."""
     q = dict(zip(path.free, path.path[-1].delta_rel, strict=True))
     assert q["m"] < -0.1 and q["EIy"] > 0.1
     assert abs(q["m"]) == pytest.approx(abs(q["EIy"]), rel=0.3)
+    worst = min(pt.conditioning for pt in path.path)
+    assert 1e-5 < worst < 1e-3
+    assert all(pt.rank == 3 for pt in path.path)
+    assert len(path.warnings) == 1
+    assert "2F and 3F" in path.warnings[0] and "--rcond" in path.warnings[0]
+
+
+def _figure5_signs(q: dict[str, float]) -> None:
+    """Figure 5: the mass goes down, EIy, Jx and GJ go up, m and EIy moving more than Jx, GJ."""
+    mass = [v for k, v in q.items() if k.startswith("m")]
+    assert all(v < -0.05 for v in mass), q
+    assert q["EIy"] > 0.05 and q["Jx"] > 0.0 and q["GJ"] > 0.0, q
+    assert min(abs(v) for v in (*mass, q["EIy"])) > 2.0 * max(q["Jx"], q["GJ"]), q
+
+
+@pytest.fixture(scope="module")
+def truncated() -> tuple[Tailor, object]:
+    t = Tailor(to_spec(load_deck(DECK)), rcond=1e-3)
+    return t, tailor_path(t, parse_kmax("0.4GJ", t.spec, t.vary), steps=10)
+
+
+def test_figure5_with_truncated_pseudo_inverse(truncated) -> None:
+    """--rcond 1e-3 drops the weak direction of A~ (one of three): Figure 5's signs, and the
+    kept frequencies stay at Table 2's minimum-norm values to its two decimals."""
+    t, res = truncated
+    assert res.complete, res.reason
+    assert res.rcond == 1e-3 and not res.warnings
+    assert all(pt.rank == 2 for pt in res.path[1:])
+    _figure5_signs(dict(zip(res.free, res.path[-1].delta_rel, strict=True)))
+    for row in res.table:
+        if row.label in res.keep:
+            assert row.min_norm == pytest.approx(row.initial, abs=0.003), row
+    # the retained part of the residual is held to the corrector tolerance at every point
+    for pt in res.path[1:]:
+        state = t.evaluate(pt.K, np.asarray(pt.delta_rel), t.start, warm=False)
+        r = t.kept_omega(state) - t.target
+        _, Uk = t.min_norm(t.scaled_sensitivities(state), r)
+        assert np.max(np.abs(Uk @ (Uk.T @ r)) / t.target) <= 1e-8
+        assert 1e-6 < pt.drift < 2e-3  # the dropped part: measured, not hidden
+
+
+def test_truncation_does_not_depend_on_the_cutoff(truncated) -> None:
+    """The singular values of A~ are about 133, 18 and 0.04 rad/s: any cutoff between their
+    ratios drops the same direction, so 1e-2 and 1e-3 give the same path."""
+    _, res = truncated
+    t = Tailor(to_spec(load_deck(DECK)), rcond=1e-2)
+    other = tailor_path(t, parse_kmax("0.4GJ", t.spec, t.vary), steps=10)
+    assert np.allclose(other.path[-1].delta_rel, res.path[-1].delta_rel, atol=1e-6)
+
+
+def test_figure5_with_mass_in_two_span_halves() -> None:
+    """A well-posed formulation of the same problem: the mass free in two span halves separates
+    2F from 3F (singular-value ratio 4e-2 instead of 2e-4). Held exactly, every sign and the
+    ordering of Figure 5 follow."""
+    t = Tailor(to_spec(load_deck(DECK)), free="m@0:0.5,m@0.5:1,EIy,Jx,GJ")
+    res = tailor_path(t, parse_kmax("0.4GJ", t.spec, t.vary), steps=10)
+    assert res.complete, res.reason
+    assert not res.warnings
+    assert min(pt.conditioning for pt in res.path) > 1e-2
+    assert max(pt.drift for pt in res.path) <= 1e-8
+    _figure5_signs(dict(zip(res.free, res.path[-1].delta_rel, strict=True)))
+    assert all(row.min_norm == pytest.approx(row.initial, rel=1e-8)
+               for row in res.table if row.label in res.keep)
+
+
+@pytest.mark.parametrize("rcond", [-1e-3, 1.0, float("nan")])
+def test_rcond_out_of_range(rcond: float) -> None:
+    from bladecli.errors import SelectionError
+
+    with pytest.raises(SelectionError, match="rcond"):
+        Tailor(to_spec(load_deck(DECK)), rcond=rcond)
 
 
 def test_frequencies_even_in_K_at_zero(problem: Tailor) -> None:

@@ -1,0 +1,68 @@
+"""Study behind docs/tailoring.md, "Figure 5": the paper's tailoring problem under variations.
+
+Runs the minimum-norm path to K = 0.4 GJ on decks/paper-table1.yaml for the formulation and data
+choices the paper leaves open, and prints, for each, the relative changes Delta p / p_ref at the
+end, the largest drift of a kept frequency (relative), the smallest ratio of singular values of
+the scaled sensitivity matrix A~ along the path, and the solver time. Every number in that
+section of the docs comes from one run of this script:
+
+    python docs/studies/tailor_figure5.py          # about 1 minute on 2 cores
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+from bladecli.deck.convert import to_spec
+from bladecli.deck.load import load_deck
+from bladecli.deck.schema import Deck
+from bladecli.solvers.continuation import Tailor, parse_kmax, tailor_path
+
+DECK = Path(__file__).resolve().parents[2] / "decks" / "paper-table1.yaml"
+
+
+def deck_with(**section: float) -> Deck:
+    raw = load_deck(DECK).model_dump()
+    raw["sections"][0].update(section)
+    return Deck.model_validate(raw)
+
+
+def run(title: str, deck: Deck, *, elements: int | None = None, **options) -> None:
+    spec = to_spec(deck, elements=elements)
+    t0 = time.perf_counter()
+    t = Tailor(spec, **options)
+    res = tailor_path(t, parse_kmax("0.4GJ", spec, t.vary), steps=20)
+    seconds = time.perf_counter() - t0
+    last = res.path[-1]
+    changes = ", ".join(f"{lab} {100 * q:+.1f}%" for lab, q in
+                        zip(res.free, last.delta_rel, strict=True))
+    drift = max(pt.drift for pt in res.path)
+    cond = min(pt.conditioning for pt in res.path)
+    state = "" if res.complete else f"  INCOMPLETE: {res.reason}"
+    print(f"{title:<44} {changes}\n{'':<44} drift {drift:.1e}, min sv ratio {cond:.1e}, "
+          f"{len(res.path) - 1} steps, {seconds:.1f} s{state}")
+
+
+def main() -> None:
+    base = deck_with()
+    print("paper Figure 5 at 0.4 GJ: m down, EIy, Jx, GJ up; m and EIy move most\n")
+    run("exact (default, rcond 0)", base)
+    run("exact, 40 elements", base, elements=40)
+    run("truncated, rcond 1e-3", base, rcond=1e-3)
+    run("truncated, rcond 1e-3, 40 elements", base, elements=40, rcond=1e-3)
+    run("truncated, rcond 1e-2", base, rcond=1e-2)
+    run("exact, Jy = 0.008 (flap rotary inertia)", deck_with(Jy=0.008))
+    run("exact, Jy = 0.04", deck_with(Jy=0.04))
+    run("exact, Jz = 0 (no propeller moment)", deck_with(Jz=0.0))
+    run("truncated 1e-3, Jz = 0", deck_with(Jz=0.0), rcond=1e-3)
+    run("exact, m in two span halves", base, free="m@0:0.5,m@0.5:1,EIy,Jx,GJ")
+    run("exact, m split at 0.4", base, free="m@0:0.4,m@0.4:1,EIy,Jx,GJ")
+    run("exact, m halves, 40 elements", base, elements=40, free="m@0:0.5,m@0.5:1,EIy,Jx,GJ")
+    run("exact, m halves, Jz = 0", deck_with(Jz=0.0), free="m@0:0.5,m@0.5:1,EIy,Jx,GJ")
+    run("exact, m and EIy in halves", base,
+        free="m@0:0.5,m@0.5:1,EIy@0:0.5,EIy@0.5:1,Jx,GJ")
+
+
+if __name__ == "__main__":
+    main()
