@@ -35,6 +35,19 @@ def to_json_text(doc: Mapping[str, Any]) -> str:
     return json.dumps(_clean(doc), indent=2, allow_nan=False) + "\n"
 
 
+def _umask_mode() -> int:
+    """The permissions a plain ``open()`` would give a new file (0o666 less the umask).
+
+    Read once at import: os.umask can only be read by setting it, which is not thread-safe.
+    """
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
+_FILE_MODE = _umask_mode()
+
+
 def write_atomic(path: Path, writer: Callable[[io.TextIOBase], None]) -> None:
     """Write a text file atomically.
 
@@ -47,6 +60,8 @@ def write_atomic(path: Path, writer: Callable[[io.TextIOBase], None]) -> None:
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
             writer(fh)
+        # mkstemp creates 0600; result files are meant to be shared like any other file
+        os.chmod(tmp, _FILE_MODE)
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
@@ -60,6 +75,7 @@ def write_bytes_atomic(path: Path, data: bytes) -> None:
     try:
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
+        os.chmod(tmp, _FILE_MODE)
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

@@ -160,6 +160,9 @@ def tailor_png(result: TailorResult) -> bytes:
     a1.set_ylabel(r"$\Delta p / p_{ref}$")
     how = (f"truncated pseudo-inverse, rcond {result.rcond:g}" if result.rcond > 0.0
            else "every kept frequency held exactly")
+    if result.warnings:
+        worst = min(pt.conditioning for pt in result.path)
+        how += f"\nnearly singular system (singular-value ratio {worst:.1e}): see warning"
     a1.set_title(f"Minimum-norm parameter changes (paper Figure 5)\n{how}", fontsize=10)
     a1.grid(True, alpha=0.3)
     a1.legend(fontsize=9)

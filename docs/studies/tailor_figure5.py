@@ -14,6 +14,8 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
+import numpy as np
+
 from bladecli.deck.convert import to_spec
 from bladecli.deck.load import load_deck
 from bladecli.deck.schema import Deck
@@ -37,14 +39,58 @@ def run(title: str, deck: Deck, *, elements: int | None = None, **options) -> No
     last = res.path[-1]
     changes = ", ".join(f"{lab} {100 * q:+.1f}%" for lab, q in
                         zip(res.free, last.delta_rel, strict=True))
+    lowest = ", ".join(f"{lab} {100 * min(pt.delta_rel[i] for pt in res.path):+.1f}%"
+                       for i, lab in enumerate(res.free))
     drift = max(pt.drift for pt in res.path)
     cond = min(pt.conditioning for pt in res.path)
     state = "" if res.complete else f"  INCOMPLETE: {res.reason}"
     print(f"{title:<44} {changes}\n{'':<44} drift {drift:.1e}, min sv ratio {cond:.1e}, "
-          f"{len(res.path) - 1} steps, {seconds:.1f} s{state}")
+          f"{len(res.path) - 1} steps, {seconds:.1f} s{state}\n{'':<44} lowest along the path: "
+          f"{lowest}")
+
+
+def integrate_eq53_only(steps: int = 40) -> None:
+    """The paper's method: integrate eq. 53 from K = 0 (Heun, no corrector) and report where it
+    ends and how far the kept frequencies drift."""
+    t = Tailor(to_spec(load_deck(DECK)))
+    kmax = parse_kmax("0.4GJ", t.spec, t.vary)
+    h = kmax / steps
+    state = t.start
+    for _ in range(steps):
+        dq, _ = t.tangent(state)
+        mid = t.evaluate(state.K + h, state.q + h * dq, state)
+        dq_end, _ = t.tangent(mid)
+        state = t.evaluate(state.K + h, state.q + 0.5 * h * (dq + dq_end), mid)
+    drift = abs(t.kept_omega(state) - t.target).max() / t.omega
+    changes = ", ".join(f"{p.label} {100 * q:+.1f}%" for p, q in zip(t.free, state.q, strict=True))
+    print(f"{'eq. 53 integrated alone (Heun, 40 steps)':<44} {changes}\n{'':<44} "
+          f"largest drift of a kept frequency {drift:.1e} /rev")
+
+
+def weak_direction() -> None:
+    """A~ at K = 0, its SVD, and the K^2 drift of the kept frequencies with nothing changed."""
+    t = Tailor(to_spec(load_deck(DECK)))
+    At = t.scaled_sensitivities(t.start)
+    U, sv, Vt = np.linalg.svd(At)
+    np.set_printoptions(precision=4, suppress=True)
+    print("A~ at K = 0 (rad/s per unit relative change; rows 2F, 3F, 1T; m, EIy, Jx, GJ)")
+    print(At)
+    print("singular values", sv, f"ratio {sv[-1] / sv[0]:.2e}")
+    print("weak left singular vector (2F, 3F, 1T)", U[:, -1])
+    print("weak right singular vector (m, EIy, Jx, GJ)", Vt[2])
+    K = 600.0
+    c = (t.kept_omega(t.evaluate(K, np.zeros(4), t.start, warm=False)) - t.target) / K**2
+    k_end = parse_kmax("0.4GJ", t.spec, t.vary)
+    along = float(U[:, -1] @ c) * k_end**2
+    print(f"omega - omega_0 = c K^2, c = {c * 1e9} e-9; 3F/2F {c[1] / c[0]:.4f}, "
+          f"EIy column 3F/2F {At[1, 1] / At[0, 1]:.4f}")
+    print(f"at 0.4 GJ, mismatch along the weak direction {along:.4f} rad/s -> first-order "
+          f"change {abs(along) / sv[-1]:.2f} along the weak right singular vector\n")
 
 
 def main() -> None:
+    weak_direction()
+    integrate_eq53_only()
     base = deck_with()
     print("paper Figure 5 at 0.4 GJ: m down, EIy, Jx, GJ up; m and EIy move most\n")
     run("exact (default, rcond 0)", base)
