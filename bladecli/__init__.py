@@ -103,12 +103,14 @@ def tailor(
     rpm: float | None = None,
     elements: int | None = None,
     rcond: float = 0.0,
+    path_tol: float = 1.0e-3,
 ) -> TailorResult:
     """Minimum-norm tailoring path (paper eq. 45-53), defaults as the paper's Table 2.
 
     ``rcond`` > 0 leaves the directions of the scaled sensitivity matrix below ``rcond`` times
     its largest singular value uncorrected (``rcond=1e-3``: the paper's Figure 5, see
-    docs/tailoring.md); 0 holds every kept frequency exactly.
+    docs/tailoring.md); 0 holds every kept frequency exactly. ``path_tol`` is the local error
+    allowed per step of the path, in Delta p / p_ref.
 
     Example::
 
@@ -118,4 +120,4 @@ def tailor(
     from bladecli.cases.tailor import run_tailor
 
     return run_tailor(deck, kmax=kmax, vary=vary, free=free, keep=keep, steps=steps, rpm=rpm,
-                      elements=elements, rcond=rcond)
+                      elements=elements, rcond=rcond, path_tol=path_tol)

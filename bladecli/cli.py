@@ -364,6 +364,14 @@ def tailor(
                            "exactly. With 1e-3, decks/paper-table1.yaml follows the paper's "
                            "Figure 5 (docs/tailoring.md).")),
     ] = 0.0,
+    path_tol: Annotated[
+        float,
+        typer.Option("--path-tol",
+                     help=("Local error allowed per step of the path, in Delta p / p_ref: the "
+                           "corrector puts every point on the designs that keep the "
+                           "frequencies, this sets how accurately the path along them is "
+                           "integrated (1e-3: about 0.05% of p_ref at the end).")),
+    ] = 1.0e-3,
     rpm: RpmOpt = None,
     elements: ElementsOpt = None,
     out: OutOpt = None,
@@ -394,7 +402,7 @@ def tailor(
     try:
         d = load_deck(deck)
         result = run_tailor(d, kmax=kmax, vary=vary, free=free, keep=keep, steps=steps,
-                            rpm=rpm, elements=elements, rcond=rcond)
+                            rpm=rpm, elements=elements, rcond=rcond, path_tol=path_tol)
     except SelectionError as exc:
         _err.print(f"error: {exc}", markup=False)
         raise typer.Exit(EXIT_USAGE) from None
@@ -627,9 +635,9 @@ def verify_command(
     """Run the built-in verification problems against closed forms and published tables.
 
     Closed forms (cantilever, rod, equal EI, articulated blade, propeller moment), Wright et
-    al. 1982 from one fan-plot sweep, TM-4760 against MBDyn, the paper's Table 2, sensitivities
-    against finite differences and the mesh convergence order. Prints the table, writes
-    verification.md and the comparison plots; exit code 1 if any case fails.
+    al. 1982 from one fan-plot sweep, TM-4760 against MBDyn, the paper's Table 2 and Figure 5,
+    sensitivities against finite differences and the mesh convergence order. Prints the table,
+    writes verification.md and the comparison plots; exit code 1 if any case fails.
 
     Examples: blade verify --quick; blade verify --docs
     """

@@ -438,6 +438,8 @@ class TailorResult:
         rcond: singular-value cutoff of the minimum-norm solves (0: every kept frequency held
             exactly).
         warnings: what the user should know about the path (e.g. an ill-conditioned problem).
+        path_tol: local error allowed per step of the path, in Delta p / p_ref.
+        rejected_steps: steps redone with a smaller step because of ``path_tol``.
     """
 
     name: str
@@ -460,6 +462,8 @@ class TailorResult:
     elements: int
     rcond: float = 0.0
     warnings: tuple[str, ...] = ()
+    path_tol: float = 1.0e-3
+    rejected_steps: int = 0
 
 
 # --- Richardson extrapolation over meshes (issue 9) ---------------------------------------------

@@ -172,7 +172,8 @@ def _run_tailor(deck: Deck, options: TailorOptions) -> TailorResult:
 
     return run_tailor(deck, kmax=options.kmax, vary=options.vary, free=",".join(options.free),
                       keep=",".join(options.keep), steps=options.steps, rpm=options.rpm,
-                      elements=options.elements, rcond=options.rcond)
+                      elements=options.elements, rcond=options.rcond,
+                      path_tol=options.path_tol)
 
 
 def _tailor_problem(result: TailorResult) -> str | None:

@@ -26,6 +26,7 @@ def run_tailor(
     rpm: float | None = None,
     elements: int | None = None,
     rcond: float = 0.0,
+    path_tol: float = 1.0e-3,
     progress: Callable[[float], None] | None = None,
 ) -> TailorResult:
     """Minimum-norm tailoring path of the deck's blade (defaults are the paper's).
@@ -43,6 +44,8 @@ def run_tailor(
         elements: override of ``mesh.elements``.
         rcond: singular-value cutoff of the minimum-norm solves (0: hold every kept frequency
             exactly; see `bladecli.solvers.continuation.Tailor`).
+        path_tol: local error per step of the path, in Delta p / p_ref (see
+            `bladecli.solvers.continuation.tailor_path`).
         progress: called with the fraction of the path done.
 
     Raises:
@@ -51,4 +54,4 @@ def run_tailor(
     spec = to_spec(deck, elements=elements)
     problem = Tailor(spec, vary=vary, free=free, keep=keep, rpm=rpm, rcond=rcond)
     k = parse_kmax(kmax, spec, problem.vary)
-    return tailor_path(problem, k, steps=steps, progress=progress)
+    return tailor_path(problem, k, steps=steps, path_tol=path_tol, progress=progress)

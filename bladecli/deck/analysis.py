@@ -239,6 +239,13 @@ class TailorOptions(_Model):
             "uncorrected (docs/tailoring.md)"
         ),
     )
+    path_tol: Number = Field(
+        default=1.0e-3, gt=0, lt=1,
+        description=(
+            "Local error allowed per step of the path, in Delta p / p_ref (no unit); smaller "
+            "is more accurate and slower (docs/tailoring.md)"
+        ),
+    )
     rpm: Number | None = Field(
         default=None, ge=0, description="Rotor speed, rev/min; default the deck's rotor.rpm"
     )

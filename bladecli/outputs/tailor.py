@@ -87,6 +87,8 @@ def tailor_document(result: TailorResult, deck: str, *, seconds: float | None = 
             "accepted_points": len(result.path),
             "corrector_iterations": result.corrector_iterations,
             "eigen_solves": result.solves,
+            "path_tol": result.path_tol,
+            "rejected_steps": result.rejected_steps,
             "max_drift": max(pt.drift for pt in result.path),
             "min_conditioning": min(pt.conditioning for pt in result.path),
             "seconds": seconds,
@@ -125,7 +127,8 @@ def print_tailor(console: Console, result: TailorResult) -> None:
     drift = max(pt.drift for pt in result.path)
     cond = min(pt.conditioning for pt in result.path)
     console.print(
-        f"{len(result.path) - 1} steps, {result.corrector_iterations} corrector iterations, "
+        f"{len(result.path) - 1} steps (path tolerance {result.path_tol:g}, "
+        f"{result.rejected_steps} redone), {result.corrector_iterations} corrector iterations, "
         f"largest drift of a kept frequency {drift:.1e}, smallest singular-value ratio "
         f"{cond:.1e}", markup=False,
     )

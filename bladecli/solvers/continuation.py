@@ -58,9 +58,10 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
+import scipy.sparse as sp
 
 from bladecli.errors import BladeError, SelectionError
 from bladecli.model.assembly import BladeModel, Mesh, assemble, build_mesh
@@ -69,8 +70,10 @@ from bladecli.model.derivatives import (
     matrix_derivatives,
     parse_parameters,
     perturbed_spec,
+    perturbed_table,
     reference_value,
 )
+from bladecli.model.sections import interpolate_rows, interpolation_weights
 from bladecli.model.spec import BladeSpec
 from bladecli.results import TailorPoint, TailorResult, TailorRow
 from bladecli.solvers.eigen import EigenSolution, newton_pairs, solve
@@ -92,6 +95,42 @@ carries a warning: the free parameters barely move the kept frequencies independ
 exact path is decided by weak terms and can need large changes (docs/tailoring.md)."""
 
 
+class _AffineMatrices:
+    """M, K0 and K2 of the initial model and their derivatives on one shared CSR pattern.
+
+    A design of the path is M_0 + sum_i delta_i dM/dp_i (likewise K0, K2); with every matrix on
+    the union pattern that sum is one operation on the value arrays, and the three results share
+    a sorted structure, which the eigen-solver's pattern (`bladecli.model.assembly.Pattern`)
+    then takes without another union.
+    """
+
+    def __init__(self, base: BladeModel, derivs: Sequence) -> None:
+        mats = [base.M, base.K0, base.K2]
+        for d in derivs:
+            mats += [d.dM, d.dK0, d.dK2]
+        coo = [sp.coo_matrix(A) for A in mats]
+        n = base.M.shape[0]
+        keys = [A.row.astype(np.int64) * n + A.col for A in coo]
+        union = np.unique(np.concatenate(keys))
+        self.n = n
+        self.indices = (union % n).astype(np.int32)
+        self.indptr = np.searchsorted(union // n, np.arange(n + 1)).astype(np.int32)
+        values = np.zeros((len(mats), union.size))
+        for row, (A, key) in enumerate(zip(coo, keys, strict=True)):
+            np.add.at(values[row], np.searchsorted(union, key), A.data)
+        # (3, nnz) for the base, (n_params, 3, nnz) per unit of each parameter
+        self.base = values[:3]
+        self.slopes = values[3:].reshape(len(derivs), 3, union.size)
+
+    def at(self, deltas: np.ndarray) -> tuple[sp.csr_matrix, sp.csr_matrix, sp.csr_matrix]:
+        """(M, K0, K2) at parameter changes ``deltas`` (unit of each parameter)."""
+        vals = self.base + np.tensordot(np.asarray(deltas, dtype=float), self.slopes, axes=1)
+        return tuple(  # type: ignore[return-value]
+            sp.csr_matrix((v, self.indices.copy(), self.indptr.copy()), shape=(self.n, self.n))
+            for v in vals
+        )
+
+
 class PathStopError(BladeError):
     """The path cannot go on (non-physical design, singular system, lost mode)."""
 
@@ -107,22 +146,59 @@ class _State:
     keep_idx: np.ndarray
     table_idx: np.ndarray
     keep_mac: float
+    cache: dict = field(default_factory=dict, compare=False, repr=False)
+    """Per-design results computed on demand (the sensitivities), so none is computed twice."""
 
 
-def _check_physical(spec: BladeSpec) -> None:
-    t = spec.sections
-    if np.any(t.m <= 0.0):
-        i = int(np.argmin(t.m))
-        raise PathStopError(f"the mass per length becomes {t.m[i]:.6g} kg/m <= 0 at span "
-                       f"{t.span[i]:.4g}: the design is no longer physical")
-    if np.any(t.Jx <= 0.0):
-        i = int(np.argmin(t.Jx))
-        raise PathStopError(f"Jx becomes {t.Jx[i]:.6g} kg m <= 0 at span {t.span[i]:.4g}")
-    for i in range(t.rows):
-        ev = np.linalg.eigvalsh(0.5 * (t.D[i] + t.D[i].T))
-        if ev.min() <= 1e-12 * ev.max():
-            raise PathStopError(f"the 6x6 section stiffness at span {t.span[i]:.4g} is no longer "
-                           f"positive definite (smallest eigenvalue {ev.min():.4g})")
+def _check_sections(span: np.ndarray, m: np.ndarray, Jx: np.ndarray, D: np.ndarray) -> None:
+    """Guard rails of the path: m > 0, Jx > 0 and D positive definite at every table row."""
+    if np.any(m <= 0.0):
+        i = int(np.argmin(m))
+        raise PathStopError(f"the mass per length becomes {m[i]:.6g} kg/m <= 0 at span "
+                            f"{span[i]:.4g}: the design is no longer physical")
+    if np.any(Jx <= 0.0):
+        i = int(np.argmin(Jx))
+        raise PathStopError(f"Jx becomes {Jx[i]:.6g} kg m <= 0 at span {span[i]:.4g}")
+    ev = np.linalg.eigvalsh(0.5 * (D + np.swapaxes(D, 1, 2)))
+    bad = ev[:, 0] <= 1e-12 * ev[:, -1]
+    if np.any(bad):
+        i = int(np.flatnonzero(bad)[0])
+        raise PathStopError(f"the 6x6 section stiffness at span {span[i]:.4g} is no longer "
+                            f"positive definite (smallest eigenvalue {ev[i, 0]:.4g})")
+
+
+class _AffineSections:
+    """m, Jx and D of the path's designs on both sides of every row of the table and of every
+    end of a parameter's span range: the initial values plus sum_i delta_i (change per unit of
+    p_i), exact because the table is linear in each change (`perturbed_table`). Every design's
+    table rows are among these stations, so the guard rails see what `design` would build."""
+
+    def __init__(self, spec: BladeSpec, params: Sequence[Parameter]) -> None:
+        knots = np.unique(np.concatenate(
+            [spec.sections.span, [0.0, 1.0], *[[p.span_start, p.span_end] for p in params]]))
+        knots = knots[(knots >= 0.0) & (knots <= 1.0)]
+        inner = knots[(knots > 0.0) & (knots < 1.0)]
+        span = np.sort(np.concatenate([knots, inner]), kind="stable")
+        # each interior knot twice: inboard side first, then outboard
+        side = np.where(np.r_[span[1:] == span[:-1], False] | (span >= 1.0), -1, 1)
+        self.span, self.side = span, side
+
+        def sample(table):
+            wts = interpolation_weights(table, span, side)
+            return np.stack([interpolate_rows(table.m, wts), interpolate_rows(table.Jx, wts)]), \
+                interpolate_rows(table.D, wts)
+
+        self.base_mj, self.base_D = sample(spec.sections)
+        slopes = [sample(perturbed_table(spec.sections, p, 1.0)) for p in params]
+        self.slope_mj = np.stack([s[0] - self.base_mj for s in slopes])
+        self.slope_D = np.stack([s[1] - self.base_D for s in slopes])
+
+    def check(self, deltas: np.ndarray) -> None:
+        """`_check_sections` of the design with these changes (unit of each parameter)."""
+        d = np.asarray(deltas, dtype=float)
+        mj = self.base_mj + np.tensordot(d, self.slope_mj, axes=1)
+        D = self.base_D + np.tensordot(d, self.slope_D, axes=1)
+        _check_sections(self.span, mj[0], mj[1], D)
 
 
 def parse_kmax(text: str | float, spec: BladeSpec, vary: Parameter) -> float:
@@ -223,6 +299,9 @@ class Tailor:
         self.initial_modes = probe.modes[: top + 1]
         self.base = model0
         self.derivs = {p.label: matrix_derivatives(model0, p) for p in (self.vary, *self.free)}
+        self._affine = _AffineMatrices(model0, [self.derivs[p.label]
+                                                for p in (self.vary, *self.free)])
+        self._sections = _AffineSections(spec, (self.vary, *self.free))
         sol0 = solve(model0, self.omega, self.count)
         self.start = _State(0.0, np.zeros(len(self.free)), model0, sol0, keep_idx,
                             np.arange(top + 1), 1.0)
@@ -245,16 +324,8 @@ class Tailor:
         Only M, K0 and K2 are updated; ``bodies`` and ``tension`` stay those of the initial
         design (use ``assemble(self.design(K, q), mesh=self.mesh)`` for a full model).
         """
-        M, K0, K2 = self.base.M, self.base.K0, self.base.K2
-        steps = [(self.derivs[self.vary.label], K)]
-        steps += [(self.derivs[p.label], float(dq * ref))
-                  for p, dq, ref in zip(self.free, q, self.p_ref, strict=True) if dq != 0.0]
-        for d, delta in steps:
-            if delta != 0.0:
-                M = M + delta * d.dM
-                K0 = K0 + delta * d.dK0
-                K2 = K2 + delta * d.dK2
-        return dataclasses.replace(self.base, M=M.tocsr(), K0=K0.tocsr(), K2=K2.tocsr())
+        M, K0, K2 = self._affine.at(np.concatenate([[K], np.asarray(q) * self.p_ref]))
+        return dataclasses.replace(self.base, M=M, K0=K0, K2=K2)
 
     def evaluate(self, K: float, q: np.ndarray, previous: _State, *, warm: bool = True
                  ) -> _State:
@@ -268,7 +339,7 @@ class Tailor:
         Raises:
             PathStopError: non-physical design.
         """
-        _check_physical(self.design(K, q))
+        self._sections.check(np.concatenate([[K], np.asarray(q) * self.p_ref]))
         model = self.model_at(K, q)
         keep_pos = np.array([int(np.flatnonzero(previous.table_idx == k)[0])
                              for k in previous.keep_idx])
@@ -320,7 +391,7 @@ class Tailor:
         Raises:
             PathStopError: A~ rank-deficient (A W^-1 A^T singular) and rcond = 0.
         """
-        S = self.sensitivities(state, (self.vary, *self.free))
+        S = self._path_sensitivities(state)
         b = S[:, 0]
         At = S[:, 1:] * self.p_ref[None, :]
         dq, _ = self.min_norm(At, b)
@@ -328,7 +399,14 @@ class Tailor:
 
     def scaled_sensitivities(self, state: _State) -> np.ndarray:
         """A~ = A diag(p_ref) at a design: rad/s per unit relative change of each parameter."""
-        return self.sensitivities(state, self.free) * self.p_ref[None, :]
+        return self._path_sensitivities(state)[:, 1:] * self.p_ref[None, :]
+
+    def _path_sensitivities(self, state: _State) -> np.ndarray:
+        """d omega / d(K, p) of the kept modes at ``state``, computed once per design (one
+        factorisation per mode serves every column)."""
+        if "S" not in state.cache:
+            state.cache["S"] = self.sensitivities(state, (self.vary, *self.free))
+        return state.cache["S"]
 
     def min_norm(self, At: np.ndarray, rhs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Minimum-norm solution of A~ q = rhs (eq. 52 in scaled variables) by SVD.
@@ -374,7 +452,11 @@ class Tailor:
 
         The first iteration uses the scaled sensitivity matrix ``At`` of the step's start point;
         later ones re-evaluate it at the current point (Newton), which is cheap because the
-        matrix derivatives are constant along the path.
+        matrix derivatives are constant along the path. (A chord iteration that keeps ``At``
+        needs more iterations, which the step-size control answers with smaller steps: measured
+        5x slower on the paper's problem.) With rcond > 0 it is re-evaluated at every
+        iteration, because the retained subspace, which decides convergence, must be the
+        current one.
 
         Returns:
             (converged state, iterations).
@@ -461,6 +543,7 @@ def tailor_path(
     *,
     steps: int = 20,
     tol: float = 1.0e-10,
+    path_tol: float = 1.0e-3,
     max_corrector: int = 8,
     min_step_fraction: float = 1.0e-4,
     progress: Callable[[float], None] | None = None,
@@ -472,6 +555,11 @@ def tailor_path(
         kmax: final coupling, in the unit of the varied parameter.
         steps: initial number of steps (the step then adapts).
         tol: relative tolerance of the kept frequencies at an accepted point.
+        path_tol: local error per step of the path itself, in scaled changes q = Delta p / p_ref
+            (max norm). The corrector only brings a point back onto the set of designs that
+            keep the frequencies; where on that set the path is, is decided by integrating
+            eq. 53, and this controls the step on the difference between the corrected Euler
+            and the corrected Heun point (an embedded first/second-order pair).
         max_corrector: Newton iterations per step before the step is halved.
         min_step_fraction: smallest step, as a fraction of kmax, before the path stops.
         progress: called with the fraction of the path done after every accepted step.
@@ -481,6 +569,8 @@ def tailor_path(
     """
     if steps < 1:
         raise SelectionError(f"--steps must be at least 1, got {steps}")
+    if not (np.isfinite(path_tol) and 0.0 < path_tol < 1.0):
+        raise SelectionError(f"--path-tol must be in (0, 1), got {path_tol}")
     if kmax == 0.0:
         raise SelectionError("--kmax must not be 0")
     state = t.start
@@ -492,6 +582,7 @@ def tailor_path(
     reason: str | None = None
     corrector_iters = 0
     solves = 0
+    rejected = 0
     while abs(state.K) < abs(kmax) * (1 - 1e-12):
         try:
             dq, At = t.tangent(state)
@@ -515,10 +606,16 @@ def tailor_path(
                 new, its2 = t.correct(K_new, state.q + 0.5 * dK * (dq + dq_end), first, At_end,
                                       tol, max_corrector)
                 its = max(its1, its2)
-                solves += its1 + 1
-                unchanged_new = t.evaluate(K_new, np.zeros(len(t.free)), unchanged)
-                solves += its2 + 2
+                solves += its1 + its2 + 1
                 corrector_iters += its1 + its2
+                # embedded error estimate: Euler (first order) against Heun (second order)
+                err = float(np.max(np.abs(new.q - first.q))) if new.q.size else 0.0
+                if err > path_tol and abs(dK) > min_step_fraction * abs(kmax):
+                    rejected += 1
+                    h = float(np.sign(h) * abs(dK) * max(0.2, 0.9 * np.sqrt(path_tol / err)))
+                    continue
+                unchanged_new = t.evaluate(K_new, np.zeros(len(t.free)), unchanged)
+                solves += 1
                 accepted = True
             except _NoConvergenceError:
                 h *= 0.5
@@ -540,10 +637,12 @@ def tailor_path(
             worst_state, worst_point = state, points[-1]
         if progress is not None:
             progress(min(abs(state.K / kmax), 1.0))
-        if its <= 2:
-            h = float(np.sign(h) * min(abs(h) * 1.5, h_max))
-        elif its >= 4:
-            h *= 0.7
+        grow = min(2.0, 0.9 * np.sqrt(path_tol / err)) if err > 0.0 else 2.0
+        if its >= 4:
+            grow = min(grow, 0.7)
+        elif its == 3:
+            grow = min(grow, 1.0)
+        h = float(np.sign(h) * min(abs(dK) * grow, h_max))
     complete = reason is None
     warnings = []
     if t.rcond == 0.0 and worst_point.conditioning < ILL_CONDITIONED:
@@ -579,4 +678,6 @@ def tailor_path(
         elements=t.mesh.n_elements,
         rcond=t.rcond,
         warnings=tuple(warnings),
+        path_tol=float(path_tol),
+        rejected_steps=rejected,
     )

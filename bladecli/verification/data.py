@@ -110,6 +110,21 @@ modes, not kept, move by less than 0.0005/rev. Figure 5 and the parameter change
 docs/tailoring.md."""
 """The explanation of our Table 2 beside the paper's."""
 
+FIGURE5_TRUNCATED_ABS = 0.005
+"""With --rcond 1e-3 the dropped direction drifts (2F by 0.0017/rev): within Table 2's two
+decimals."""
+
+FIGURE5_NOTE = """\
+The paper's four-parameter problem is nearly singular (smallest / largest singular value of the
+scaled sensitivity matrix 2-3e-4): uniform m and EIy move 2F and 3F through EIy/m only, and the
+weak direction, 2F against 3F, is moved only by Jx and GJ scaled together. Held exactly (the
+default, last row), the path spends its changes on that direction and Jx and GJ go down; the
+answer then depends on inertia data the paper does not give. --rcond 1e-3 leaves that one
+direction uncorrected and reproduces Figure 5; freeing the mass in two span halves removes the
+degeneracy and reproduces it with every kept frequency held exactly. The analysis and the
+variants: docs/tailoring.md, "Figure 5"."""
+"""The explanation of Figure 5 and the exact path."""
+
 CONVERGENCE_ORDER = 2.0
 """Lumped mass at the nodes: the error of the model is O(h^2)."""
 CONVERGENCE_ORDER_ABS = 0.15

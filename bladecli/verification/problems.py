@@ -423,6 +423,58 @@ def run_table2() -> Outcome:
     return Outcome(tuple(cases), tables=(table,))
 
 
+def _figure5_cases(key: str, what: str, path) -> list[CaseResult]:
+    """Figure 5's statement as numbers: the sign of every change at 0.4 GJ (reference -1 for
+    the mass, +1 for the rest) and the ratio of the smallest flap-parameter change to the
+    largest torsion-parameter change (the paper: m and EIy move more, so > 1)."""
+    q = dict(zip(path.free, path.path[-1].delta_rel, strict=True))
+    cases = [_abs(key, f"{what}: complete to 0.4 GJ", 1.0, float(path.complete), 0.0,
+                  "-")]
+    for label, v in q.items():
+        want = -1.0 if label.startswith("m") else 1.0
+        cases.append(_abs(key, f"{what}: sign of {label} ({100 * v:+.1f}%)", want,
+                          float(np.sign(v)), 0.0, "-"))
+    flap = min(abs(v) for k, v in q.items() if k.startswith(("m", "EIy")))
+    torsion = max(abs(q["Jx"]), abs(q["GJ"]))
+    ratio = flap / torsion if torsion > 0 else np.inf
+    cases.append(_abs(key, f"{what}: flap/torsion > 1 ({ratio:.1f})", 1.0,
+                      float(ratio > 1.0), 0.0, "-"))
+    return cases
+
+
+def run_figure5() -> Outcome:
+    """Figure 5's qualitative result, by the two formulations that reproduce it."""
+    key = "figure5"
+    kmax = parse_kmax("0.4GJ", paper_spec(), Parameter("D45"))
+    runs = {
+        "rcond 1e-3": Tailor(paper_spec(), rcond=1e-3),
+        "m in halves": Tailor(paper_spec(), free="m@0:0.5,m@0.5:1,EIy,Jx,GJ"),
+        "exact (default)": Tailor(paper_spec()),
+    }
+    paths = {name: tailor_path(t, kmax, steps=10) for name, t in runs.items()}
+    cases = _figure5_cases(key, "rcond", paths["rcond 1e-3"])
+    res = paths["rcond 1e-3"]
+    for row in res.table:
+        if row.label in res.keep:
+            cases.append(_abs(key, f"rcond: {row.label} = initial",
+                              row.initial, row.min_norm, data.FIGURE5_TRUNCATED_ABS, "/rev"))
+    cases += _figure5_cases(key, "m halves", paths["m in halves"])
+    drift = max(pt.drift for pt in paths["m in halves"].path)
+    cases.append(_abs(key, "m halves: kept drift", 0.0, drift,
+                      data.TABLE2_KEEP_RTOL, "-"))
+    rows = []
+    for name, path in paths.items():
+        q = dict(zip(path.free, path.path[-1].delta_rel, strict=True))
+        mass = " / ".join(f"{100 * v:+.1f}%" for k, v in q.items() if k.startswith("m"))
+        rows.append((name, mass, f"{100 * q['EIy']:+.1f}%", f"{100 * q['Jx']:+.1f}%",
+                     f"{100 * q['GJ']:+.1f}%", f"{max(pt.drift for pt in path.path):.1e}",
+                     f"{min(pt.conditioning for pt in path.path):.1e}"))
+    table = InfoTable("Changes at K = 0.4 GJ, Delta p / p_ref",
+                      ("formulation", "m", "EIy", "Jx", "GJ", "largest drift",
+                       "smallest singular-value ratio"), tuple(rows))
+    return Outcome(tuple(cases), tables=(table,))
+
+
 def run_table1() -> Outcome:
     """The paper's Table 1 blade: mesh study and the propeller moment's share."""
     meshes = (10, 20, 40, 80)
@@ -539,6 +591,15 @@ PROBLEMS: tuple[Problem, ...] = (
             "the paper's; initial values within 0.1/rev (see the Table 1 note); the rigid "
             "modes, not kept, move less than 0.002/rev.", True, run_table2,
             note=data.TABLE2_NOTE),
+    Problem("figure5", "The paper's Figure 5: parameter changes along the path",
+            "The paper's statement on its Figure 5: 'the mass of the blade should be reduced "
+            "while other parameters should be increased', m and EI_y 'more sensitive' than "
+            "J_p and GJ; decks/paper-table1.yaml, K = 0.4 GJ.",
+            "Signs exact; the smallest flap-parameter change larger than the largest "
+            "torsion-parameter change. With --rcond 1e-3 the kept frequencies within "
+            "0.005/rev of their initial values (Table 2's two decimals); with the mass free in "
+            "two span halves, to a relative 1e-8.", False, run_figure5,
+            note=data.FIGURE5_NOTE),
     Problem("table1", "The paper's Table 1 blade against its Table 2 'Initial' column",
             "decks/paper-table1.yaml: articulated, R = 5.25 m, root_radius 0.136 m (chosen so "
             "that the rigid lag is 0.20/rev; the paper gives no hinge offset), 387 RPM.",

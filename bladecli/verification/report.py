@@ -197,7 +197,9 @@ def verification_table(result: VerificationResult) -> Any:
     for name, justify in (("case", "left"), ("reference", "right"), ("ours", "right"),
                           ("error", "right"), ("tolerance", "right"), ("unit", "left"),
                           ("result", "center")):
-        table.add_column(name, justify=justify, no_wrap=True)  # type: ignore[arg-type]
+        # only the case text wraps: a long case name must not squeeze the numbers to "1…"
+        table.add_column(name, justify=justify,  # type: ignore[arg-type]
+                         no_wrap=name != "case", overflow="fold")
     for p in result.problems:
         table.add_row(f"[bold]{p.problem.key}[/bold]", end_section=True)
         for i, c in enumerate(p.outcome.cases):

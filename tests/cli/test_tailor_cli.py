@@ -93,6 +93,7 @@ def test_rcond_option_json_keys_and_terminal(tmp_path: Path) -> None:
     assert all(pt["rank"] == 2 for pt in doc["path"])
     assert 0.0 < doc["solver"]["min_conditioning"] < 1e-3
     assert 0.0 < doc["solver"]["max_drift"] < 2e-3
+    assert doc["solver"]["path_tol"] == 1e-3 and doc["solver"]["rejected_steps"] >= 0
     head = (tmp_path / "tailor.csv").read_text().splitlines()[0]
     assert head.endswith(",drift,conditioning,rank")
 
@@ -108,9 +109,11 @@ def test_exact_path_warns_on_ill_conditioning(tmp_path: Path) -> None:
 
 
 def test_bad_rcond_exit_2_nothing_written(tmp_path: Path) -> None:
-    for value, expect in (("-1", "greater than or equal to 0"), ("1.5", "[0, 1)"),
-                          ("lots", "valid number")):
-        res = runner.invoke(app, ["tailor", DECK, "--rcond", value, "--no-plot",
+    for option, value, expect in (("--rcond", "-1", "greater than or equal to 0"),
+                                  ("--rcond", "1.5", "[0, 1)"), ("--rcond", "lots", "valid number"),
+                                  ("--path-tol", "0", "--path-tol must be in (0, 1)"),
+                                  ("--path-tol", "2", "--path-tol must be in (0, 1)")):
+        res = runner.invoke(app, ["tailor", DECK, option, value, "--no-plot",
                                   "--out", str(tmp_path / "o")])
         assert res.exit_code == 2, (value, res.output)
         assert expect in res.output and "Traceback" not in res.output

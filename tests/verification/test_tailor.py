@@ -182,6 +182,31 @@ def test_affine_design_equals_reassembled(problem: Tailor) -> None:
         assert abs(A - B).max() <= 1e-12 * abs(B).max(), name
 
 
+def test_affine_sections_equal_the_design_table() -> None:
+    """The guard rails read m, Jx and D of a design from an affine form; it must be the table
+    `design` builds, also for span ranges (steps) and a coupling on part of the span."""
+    from bladecli.model.sections import interpolate_rows, interpolation_weights
+
+    spec = to_spec(load_deck(DECK))
+    t = Tailor(spec, vary="D45@0.1:0.9", free="m@0:0.5,m@0.5:1,EIy@0.2:0.6,Jx,GJ")
+    q = np.array([-0.2, 0.1, 0.3, -0.1, 0.05])
+    K = 0.3 * 3e4
+    aff = t._sections
+    d = np.concatenate([[K], q * t.p_ref])
+    mj = aff.base_mj + np.tensordot(d, aff.slope_mj, axes=1)
+    D = aff.base_D + np.tensordot(d, aff.slope_D, axes=1)
+    table = t.design(K, q).sections
+    wts = interpolation_weights(table, aff.span, aff.side)
+    assert np.allclose(mj[0], interpolate_rows(table.m, wts), rtol=1e-12, atol=0)
+    assert np.allclose(mj[1], interpolate_rows(table.Jx, wts), rtol=1e-12, atol=0)
+    assert np.allclose(D, interpolate_rows(table.D, wts), rtol=1e-12, atol=1e-6)
+    # every row of the design's own table is among the sampled stations
+    assert set(np.round(table.span, 12)) <= set(np.round(aff.span, 12))
+    # the steps are sampled on both sides: m differs across 0.5 by the two changes
+    i = np.flatnonzero(aff.span == 0.5)
+    assert i.size == 2 and mj[0][i[1]] - mj[0][i[0]] == pytest.approx((0.1 + 0.2) * 11.0)
+
+
 def test_non_physical_designs_stop_the_path() -> None:
     """Guard rails: the path stops, incomplete, with the accepted points so far."""
     spec = to_spec(load_deck(DECK))
@@ -201,3 +226,47 @@ def test_too_few_free_parameters_is_singular() -> None:
     res = tailor_path(t, 0.2 * 3e4, steps=4)
     assert not res.complete
     assert "singular" in (res.reason or "")
+
+
+def _eq53_reference(t: Tailor, kmax: float) -> np.ndarray:
+    """Eq. 53 integrated alone by scipy's DOP853 (rtol 1e-10), no corrector: an independent
+    integration of the same ODE, the paper's method done accurately."""
+    from scipy.integrate import solve_ivp
+
+    last = [t.start]
+
+    def rhs(K: float, q: np.ndarray) -> np.ndarray:
+        last[0] = t.evaluate(K, q, last[0])
+        return t.tangent(last[0])[0]
+
+    sol = solve_ivp(rhs, (0.0, kmax), np.zeros(len(t.free)), method="DOP853", rtol=1e-10,
+                    atol=1e-10)
+    assert sol.success
+    return sol.y[:, -1]
+
+
+def test_path_accuracy_against_an_independent_integration_of_eq53() -> None:
+    """The corrector keeps the frequencies; where the path is along the designs that keep them
+    is decided by the integration of eq. 53. Its error at the end is about ``path_tol`` (in
+    Delta p / p_ref): measured 4.9e-4 at the default 1e-3 and 6.4e-5 at 1e-4."""
+    spec = to_spec(load_deck(DECK))
+    t = Tailor(spec, free="m@0:0.5,m@0.5:1,EIy,Jx,GJ")
+    kmax = parse_kmax("0.4GJ", spec, t.vary)
+    ref = _eq53_reference(t, kmax)
+    errs = {}
+    for path_tol in (1e-3, 1e-4):
+        res = tailor_path(t, kmax, path_tol=path_tol)
+        assert res.complete and res.path_tol == path_tol
+        errs[path_tol] = float(np.max(np.abs(np.asarray(res.path[-1].delta_rel) - ref)))
+    assert errs[1e-3] < 1e-3
+    assert errs[1e-4] < 1.5e-4
+    assert errs[1e-4] < 0.3 * errs[1e-3]
+
+
+def test_path_tol_out_of_range() -> None:
+    from bladecli.errors import SelectionError
+
+    t = Tailor(to_spec(load_deck(DECK)))
+    for bad in (0.0, -1e-3, 1.0, float("nan")):
+        with pytest.raises(SelectionError, match="path-tol"):
+            tailor_path(t, 3000.0, path_tol=bad)
