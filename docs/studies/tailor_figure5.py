@@ -6,7 +6,7 @@ end, the largest drift of a kept frequency (relative), the smallest ratio of sin
 the scaled sensitivity matrix A~ along the path, and the solver time. Every number in that
 section of the docs comes from one run of this script:
 
-    python docs/studies/tailor_figure5.py          # about 1 minute on 2 cores
+    python docs/studies/tailor_figure5.py          # about 2 minutes on 2 cores
 """
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from scipy.integrate import solve_ivp
 
 from bladecli.deck.convert import to_spec
 from bladecli.deck.load import load_deck
@@ -22,6 +23,9 @@ from bladecli.deck.schema import Deck
 from bladecli.solvers.continuation import Tailor, parse_kmax, tailor_path
 
 DECK = Path(__file__).resolve().parents[2] / "decks" / "paper-table1.yaml"
+PATH_TOL = 1e-4
+"""Tighter than the command's default 1e-3: the ill-conditioned variants are sensitive to the
+accuracy of the path, and these numbers should be the paths themselves (error ~1e-4)."""
 
 
 def deck_with(**section: float) -> Deck:
@@ -34,7 +38,7 @@ def run(title: str, deck: Deck, *, elements: int | None = None, **options) -> No
     spec = to_spec(deck, elements=elements)
     t0 = time.perf_counter()
     t = Tailor(spec, **options)
-    res = tailor_path(t, parse_kmax("0.4GJ", spec, t.vary), steps=20)
+    res = tailor_path(t, parse_kmax("0.4GJ", spec, t.vary), path_tol=PATH_TOL)
     seconds = time.perf_counter() - t0
     last = res.path[-1]
     changes = ", ".join(f"{lab} {100 * q:+.1f}%" for lab, q in
@@ -49,22 +53,24 @@ def run(title: str, deck: Deck, *, elements: int | None = None, **options) -> No
           f"{lowest}")
 
 
-def integrate_eq53_only(steps: int = 40) -> None:
-    """The paper's method: integrate eq. 53 from K = 0 (Heun, no corrector) and report where it
-    ends and how far the kept frequencies drift."""
+def integrate_eq53_only() -> None:
+    """The paper's method: integrate eq. 53 from K = 0 without a corrector, here by scipy's
+    DOP853 at rtol 1e-10, and report where it ends and how far the kept frequencies drift."""
     t = Tailor(to_spec(load_deck(DECK)))
     kmax = parse_kmax("0.4GJ", t.spec, t.vary)
-    h = kmax / steps
-    state = t.start
-    for _ in range(steps):
-        dq, _ = t.tangent(state)
-        mid = t.evaluate(state.K + h, state.q + h * dq, state)
-        dq_end, _ = t.tangent(mid)
-        state = t.evaluate(state.K + h, state.q + 0.5 * h * (dq + dq_end), mid)
+    last = [t.start]
+
+    def rhs(K: float, q: np.ndarray) -> np.ndarray:
+        last[0] = t.evaluate(K, q, last[0])
+        return t.tangent(last[0])[0]
+
+    sol = solve_ivp(rhs, (0.0, kmax), np.zeros(len(t.free)), method="DOP853", rtol=1e-10,
+                    atol=1e-10)
+    state = t.evaluate(kmax, sol.y[:, -1], last[0])
     drift = abs(t.kept_omega(state) - t.target).max() / t.omega
-    changes = ", ".join(f"{p.label} {100 * q:+.1f}%" for p, q in zip(t.free, state.q, strict=True))
-    print(f"{'eq. 53 integrated alone (Heun, 40 steps)':<44} {changes}\n{'':<44} "
-          f"largest drift of a kept frequency {drift:.1e} /rev")
+    changes = ", ".join(f"{p.label} {100 * q:+.2f}%" for p, q in zip(t.free, state.q, strict=True))
+    print(f"{'eq. 53 integrated alone (DOP853)':<44} {changes}\n{'':<44} "
+          f"largest drift of a kept frequency {drift:.1e} /rev, {sol.nfev} evaluations")
 
 
 def weak_direction() -> None:
