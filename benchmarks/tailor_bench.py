@@ -56,23 +56,14 @@ def process_times(extra: list[str], repeat: int) -> tuple[float, float, dict]:
 
 
 def path_accuracy(repeat: int) -> list[tuple[str, ...]]:
-    from scipy.integrate import solve_ivp
-
     from bladecli.deck.convert import to_spec
     from bladecli.deck.load import load_deck
-    from bladecli.solvers.continuation import Tailor, parse_kmax, tailor_path
+    from bladecli.solvers.continuation import Tailor, integrate_eq53, parse_kmax, tailor_path
 
     spec = to_spec(load_deck(DECK))
     t = Tailor(spec, free="m@0:0.5,m@0.5:1,EIy,Jx,GJ")
     kmax = parse_kmax("0.4GJ", spec, t.vary)
-    last = [t.start]
-
-    def rhs(K: float, q: np.ndarray) -> np.ndarray:
-        last[0] = t.evaluate(K, q, last[0])
-        return t.tangent(last[0])[0]
-
-    ref = solve_ivp(rhs, (0.0, kmax), np.zeros(len(t.free)), method="DOP853", rtol=1e-10,
-                    atol=1e-10).y[:, -1]
+    ref, _ = integrate_eq53(t, kmax)
     rows = []
     for tol in (3e-3, 1e-3, 1e-4, 1e-5):
         seconds = _common.median_time(lambda tol=tol: tailor_path(t, kmax, path_tol=tol),

@@ -681,3 +681,33 @@ def tailor_path(
         path_tol=float(path_tol),
         rejected_steps=rejected,
     )
+
+
+def integrate_eq53(t: Tailor, kmax: float, *, rtol: float = 1.0e-10) -> tuple[np.ndarray, int]:
+    """Eq. 53 integrated alone from K = 0 to ``kmax`` (the paper's method, no corrector), by
+    scipy's DOP853 at ``rtol`` (and the same absolute tolerance on q).
+
+    An integration of the same ODE that shares nothing with `tailor_path` but the right-hand
+    side (no predictor, corrector or step control of ours): the reference for the accuracy of
+    the path (tests, benchmarks/tailor_bench.py, docs/studies/tailor_figure5.py).
+
+    Returns:
+        (q at kmax (n_free,), number of right-hand-side evaluations).
+
+    Raises:
+        PathStopError: a design met on the way is non-physical or A~ is rank-deficient.
+        BladeError: the integration failed.
+    """
+    from scipy.integrate import solve_ivp
+
+    last = [t.start]
+
+    def rhs(K: float, q: np.ndarray) -> np.ndarray:
+        last[0] = t.evaluate(K, q, last[0])
+        return t.tangent(last[0])[0]
+
+    sol = solve_ivp(rhs, (0.0, kmax), np.zeros(len(t.free)), method="DOP853", rtol=rtol,
+                    atol=rtol)
+    if not sol.success:
+        raise BladeError(f"the integration of eq. 53 failed: {sol.message}")
+    return sol.y[:, -1], int(sol.nfev)

@@ -15,12 +15,11 @@ import time
 from pathlib import Path
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from bladecli.deck.convert import to_spec
 from bladecli.deck.load import load_deck
 from bladecli.deck.schema import Deck
-from bladecli.solvers.continuation import Tailor, parse_kmax, tailor_path
+from bladecli.solvers.continuation import Tailor, integrate_eq53, parse_kmax, tailor_path
 
 DECK = Path(__file__).resolve().parents[2] / "decks" / "paper-table1.yaml"
 PATH_TOL = 1e-4
@@ -58,19 +57,12 @@ def integrate_eq53_only() -> None:
     DOP853 at rtol 1e-10, and report where it ends and how far the kept frequencies drift."""
     t = Tailor(to_spec(load_deck(DECK)))
     kmax = parse_kmax("0.4GJ", t.spec, t.vary)
-    last = [t.start]
-
-    def rhs(K: float, q: np.ndarray) -> np.ndarray:
-        last[0] = t.evaluate(K, q, last[0])
-        return t.tangent(last[0])[0]
-
-    sol = solve_ivp(rhs, (0.0, kmax), np.zeros(len(t.free)), method="DOP853", rtol=1e-10,
-                    atol=1e-10)
-    state = t.evaluate(kmax, sol.y[:, -1], last[0])
+    q_end, nfev = integrate_eq53(t, kmax)
+    state = t.evaluate(kmax, q_end, t.start, warm=False)
     drift = abs(t.kept_omega(state) - t.target).max() / t.omega
     changes = ", ".join(f"{p.label} {100 * q:+.2f}%" for p, q in zip(t.free, state.q, strict=True))
     print(f"{'eq. 53 integrated alone (DOP853)':<44} {changes}\n{'':<44} "
-          f"largest drift of a kept frequency {drift:.1e} /rev, {sol.nfev} evaluations")
+          f"largest drift of a kept frequency {drift:.1e} /rev, {nfev} evaluations")
 
 
 def weak_direction() -> None:

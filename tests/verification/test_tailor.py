@@ -20,7 +20,7 @@ import pytest
 from bladecli.deck.convert import to_spec
 from bladecli.deck.load import load_deck
 from bladecli.model.assembly import assemble
-from bladecli.solvers.continuation import Tailor, parse_kmax, tailor_path
+from bladecli.solvers.continuation import Tailor, integrate_eq53, parse_kmax, tailor_path
 
 DECK = Path(__file__).resolve().parents[2] / "decks" / "paper-table1.yaml"
 PAPER = {  # Table 2: initial, Delta p = 0, minimum norm (/rev)
@@ -228,23 +228,6 @@ def test_too_few_free_parameters_is_singular() -> None:
     assert "singular" in (res.reason or "")
 
 
-def _eq53_reference(t: Tailor, kmax: float) -> np.ndarray:
-    """Eq. 53 integrated alone by scipy's DOP853 (rtol 1e-10), no corrector: an independent
-    integration of the same ODE, the paper's method done accurately."""
-    from scipy.integrate import solve_ivp
-
-    last = [t.start]
-
-    def rhs(K: float, q: np.ndarray) -> np.ndarray:
-        last[0] = t.evaluate(K, q, last[0])
-        return t.tangent(last[0])[0]
-
-    sol = solve_ivp(rhs, (0.0, kmax), np.zeros(len(t.free)), method="DOP853", rtol=1e-10,
-                    atol=1e-10)
-    assert sol.success
-    return sol.y[:, -1]
-
-
 def test_path_accuracy_against_an_independent_integration_of_eq53() -> None:
     """The corrector keeps the frequencies; where the path is along the designs that keep them
     is decided by the integration of eq. 53. Its error at the end is about ``path_tol`` (in
@@ -252,7 +235,7 @@ def test_path_accuracy_against_an_independent_integration_of_eq53() -> None:
     spec = to_spec(load_deck(DECK))
     t = Tailor(spec, free="m@0:0.5,m@0.5:1,EIy,Jx,GJ")
     kmax = parse_kmax("0.4GJ", spec, t.vary)
-    ref = _eq53_reference(t, kmax)
+    ref, _ = integrate_eq53(t, kmax)  # scipy's DOP853, rtol 1e-10, no corrector
     errs = {}
     for path_tol in (1e-3, 1e-4):
         res = tailor_path(t, kmax, path_tol=path_tol)
