@@ -34,8 +34,12 @@ The paper integrates eq. 53 only. Here each step is
    q <- q - pinv(A~) (omega - omega_target), same weights, until every kept frequency is within
    ``tol`` (relative) of its initial value (with ``rcond > 0``: the part of the residual in the
    retained directions); A~ is re-evaluated at every iteration;
-3. **step-size control**: a step whose corrector does not converge in ``max_corrector`` iterations,
-   or whose modes cannot be followed, is halved; easy steps grow the next one.
+3. **step-size control**: the corrected Euler and the corrected Heun point of a step differ by
+   an estimate of its local error along the path; a step whose estimate exceeds ``path_tol``
+   (in Delta p / p_ref) is redone shorter, and the next step is sized from it. A step whose
+   corrector does not converge in ``max_corrector`` iterations, or whose modes cannot be
+   followed, is halved. `integrate_eq53` (eq. 53 alone, scipy's DOP853) is the reference that
+   measures the result: the end point is within about ``path_tol`` of it.
 
 The kept modes are followed by MAC (`bladecli.solvers.tracking`), not by index: the coupling
 changes their shapes and their order. At K = 0 the frequencies are even in K (b = 0), so the
