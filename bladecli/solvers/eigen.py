@@ -24,7 +24,6 @@ sign convention.
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -260,10 +259,7 @@ class ExtendedMatrix:
 
 def _pattern_of(K: sp.spmatrix, M: sp.spmatrix) -> tuple[Pattern, np.ndarray]:
     """A pattern of K and M with K's values on it (for callers that pass matrices)."""
-    # K in both slots lets Pattern.of take K's own sorted structure when it holds M's entries
-    # (no union); the second slot's values are then K's and are replaced by the zeros meant
-    pattern = Pattern.of(K, K, M)
-    pattern = dataclasses.replace(pattern, k2=np.zeros_like(pattern.k0))
+    pattern = Pattern.of(K, sp.csr_matrix(K.shape), M)
     return pattern, pattern.k0
 
 
