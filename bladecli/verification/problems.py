@@ -9,6 +9,7 @@ terminal output here: `bladecli.verification.report` turns the results into file
 from __future__ import annotations
 
 import dataclasses
+import functools
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -21,7 +22,7 @@ from bladecli.deck.load import load_deck
 from bladecli.model.assembly import assemble
 from bladecli.model.derivatives import Parameter, perturbed_spec, reference_value
 from bladecli.model.spec import BladeSpec, uniform_spec
-from bladecli.results import FanPlotResult, ModesResult
+from bladecli.results import FanPlotResult, ModesResult, TailorResult
 from bladecli.solvers.continuation import Tailor, parse_kmax, tailor_path
 from bladecli.solvers.eigen import modes
 from bladecli.solvers.sensitivity import frequency_sensitivities
@@ -388,10 +389,17 @@ def paper_spec(elements: int | None = None) -> BladeSpec:
     return to_spec(load_deck(deck_path("paper-table1.yaml")), elements=elements)
 
 
+@functools.cache
+def _paper_path(free: str = "m,EIy,Jx,GJ", rcond: float = 0.0) -> TailorResult:
+    """The tailoring path K = 0 -> 0.4 GJ on the paper's blade (10 initial steps), computed once
+    per process: table2 and figure5 both read the default one."""
+    problem = Tailor(paper_spec(), free=free, rcond=rcond)
+    return tailor_path(problem, parse_kmax("0.4GJ", problem.spec, problem.vary), steps=10)
+
+
 def run_table2() -> Outcome:
     """Tailoring path K = 0 -> 0.4 GJ with the paper's defaults (10 initial steps)."""
-    problem = Tailor(paper_spec())
-    path = tailor_path(problem, parse_kmax("0.4GJ", problem.spec, problem.vary), steps=10)
+    path = _paper_path()
     key = "table2"
     cases = [_abs(key, "path complete to K = 0.4 GJ", 1.0, float(path.complete), 0.0, "-")]
     rows = {r.label: r for r in path.table}
@@ -445,13 +453,11 @@ def _figure5_cases(key: str, what: str, path) -> list[CaseResult]:
 def run_figure5() -> Outcome:
     """Figure 5's qualitative result, by the two formulations that reproduce it."""
     key = "figure5"
-    kmax = parse_kmax("0.4GJ", paper_spec(), Parameter("D45"))
-    runs = {
-        "rcond 1e-3": Tailor(paper_spec(), rcond=1e-3),
-        "m in halves": Tailor(paper_spec(), free="m@0:0.5,m@0.5:1,EIy,Jx,GJ"),
-        "exact (default)": Tailor(paper_spec()),
+    paths = {
+        "rcond 1e-3": _paper_path(rcond=1e-3),
+        "m in halves": _paper_path(free="m@0:0.5,m@0.5:1,EIy,Jx,GJ"),
+        "exact (default)": _paper_path(),
     }
-    paths = {name: tailor_path(t, kmax, steps=10) for name, t in runs.items()}
     cases = _figure5_cases(key, "rcond", paths["rcond 1e-3"])
     res = paths["rcond 1e-3"]
     for row in res.table:
