@@ -243,13 +243,9 @@ def _nominal_curves(deck: Deck) -> Curves:
 
         qm, _ = quadratic_model(spec)
         return modes_curves(complex_modes(qm, count=min(NOMINAL_CHECK_MODES,
-                                                        _n_inertial(qm.model))))
+                                                        qm.model.n_inertial)))
     model, _ = modal_model(spec)
-    return modes_curves(modes(model, count=min(NOMINAL_CHECK_MODES, _n_inertial(model))))
-
-
-def _n_inertial(model: Any) -> int:
-    return int(np.count_nonzero(np.abs(model.M).sum(axis=1).A1 > 0.0))
+    return modes_curves(modes(model, count=min(NOMINAL_CHECK_MODES, model.n_inertial)))
 
 
 def _evaluate(deck: Deck, check: Check, curves: dict[str, Curves | str]) -> CheckOutcome:

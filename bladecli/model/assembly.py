@@ -372,9 +372,22 @@ class Pattern:
         """Values of K0 + omega2 K2 - shift M on the pattern, (nnz,)."""
         return self.k0 + omega2 * self.k2 - shift * self.m
 
+    def diagonal(self, values: np.ndarray) -> np.ndarray:
+        """(n,) diagonal of a matrix on the pattern (0 where the pattern has no entry)."""
+        d = np.zeros(self.n)
+        d[self.rows[self.diagonal_entries]] = values[self.diagonal_entries]
+        return d
+
+    @cached_property
+    def diagonal_entries(self) -> np.ndarray:
+        """Indices of the pattern's diagonal entries, (<= n,)."""
+        return np.flatnonzero(self.rows == self.indices)
+
     def csr(self, values: np.ndarray) -> sp.csr_matrix:
-        """A CSR matrix with these values on the pattern."""
-        return sp.csr_matrix((values, self.indices, self.indptr), shape=(self.n, self.n))
+        """A CSR matrix with (a copy of) these values on (a copy of) the pattern: scipy may
+        change a matrix's arrays in place (``eliminate_zeros`` compacts them)."""
+        return sp.csr_matrix((values.copy(), self.indices.copy(), self.indptr.copy()),
+                             shape=(self.n, self.n))
 
     def band(self, values: np.ndarray) -> np.ndarray:
         """LAPACK band storage of a matrix on the pattern, as ``dgbtrf`` takes it.
@@ -423,6 +436,11 @@ class BladeModel:
     def pattern(self) -> Pattern:
         """Union pattern of K0, K2 and M with their values and band layout (built on first use)."""
         return Pattern.of(self.K0, self.K2, self.M)
+
+    @cached_property
+    def n_inertial(self) -> int:
+        """Number of free DOFs with inertia (a non-zero row of M): the most modes there are."""
+        return int(np.count_nonzero(np.abs(self.M).sum(axis=1).A1 > 0.0))
 
     @cached_property
     def bodies(self) -> tuple[NodeBody, ...]:
@@ -538,6 +556,87 @@ def block_matrix(
     return sp.csr_matrix((v[keep], (r[keep], c[keep])), shape=(n, n))
 
 
+@dataclass(frozen=True)
+class _Scatter:
+    """How a COO list of fixed rows and columns sums into one CSR matrix: the per-mesh part of
+    the assembly, computed once (`_layout`) and reused by every model of that mesh.
+
+    Attributes:
+        n: matrix size.
+        keep: (k,) the COO entries on free DOFs (the others are dropped).
+        slot: (kept,) index in the CSR data of every kept entry (duplicates share a slot).
+        indptr, indices: the CSR structure, column indices sorted within each row.
+    """
+
+    n: int
+    keep: np.ndarray
+    slot: np.ndarray
+    indptr: np.ndarray
+    indices: np.ndarray
+
+    @classmethod
+    def of(cls, rows: np.ndarray, cols: np.ndarray, n: int) -> _Scatter:
+        """The scatter of COO entries at ``rows, cols`` (-1 on a fixed DOF) into (n, n)."""
+        keep = (rows >= 0) & (cols >= 0)
+        keys = rows[keep].astype(np.int64) * n + cols[keep]
+        unique, slot = np.unique(keys, return_inverse=True)
+        counts = np.bincount(unique // n, minlength=n)
+        indptr = np.concatenate([[0], np.cumsum(counts)]).astype(np.int32)
+        return cls(n, keep, slot.ravel(), indptr, (unique % n).astype(np.int32))
+
+    def matrix(self, values: np.ndarray) -> sp.csr_matrix:
+        """The CSR matrix of COO ``values`` (one per entry of the list), duplicates summed in
+        the order of the list."""
+        data = np.bincount(self.slot, weights=values[self.keep], minlength=self.indices.size)
+        return sp.csr_matrix((data, self.indices.copy(), self.indptr.copy()),
+                             shape=(self.n, self.n))
+
+
+@dataclass(frozen=True)
+class _Layout:
+    """The scatters of `assemble`: K0 and K2 (element blocks, node blocks, root springs, one
+    pattern) and M (node blocks)."""
+
+    k: _Scatter
+    m: _Scatter
+
+
+_LAYOUTS: dict[tuple[bytes, bytes, int], _Layout] = {}
+_LAYOUT_CACHE_SIZE = 64
+
+
+def _layout(mesh: Mesh, free: np.ndarray) -> _Layout:
+    """The assembly layout of a mesh and its free DOFs, from a small cache (a sweep, a mesh
+    refinement and the error estimate's half mesh assemble the same meshes again)."""
+    conn = np.ascontiguousarray(mesh.connectivity)
+    key = (conn.tobytes(), np.ascontiguousarray(free).tobytes(), mesh.n_nodes)
+    layout = _LAYOUTS.get(key)
+    if layout is not None:
+        return layout
+    nn = mesh.n_nodes
+    nf = free.size
+    # global DOF -> free DOF index (-1 on a fixed DOF)
+    to_free = np.full(nn * NDOF, -1)
+    to_free[free] = np.arange(nf)
+    e_idx = to_free[(NDOF * conn[:, :, None] + np.arange(NDOF)).reshape(-1, 3 * NDOF)]
+    n_idx = to_free[(NDOF * np.arange(nn)[:, None] + np.arange(NDOF))]
+    e_shape = (e_idx.shape[0], 3 * NDOF, 3 * NDOF)
+    n_shape = (nn, NDOF, NDOF)
+    er = np.broadcast_to(e_idx[:, :, None], e_shape).ravel()
+    ec = np.broadcast_to(e_idx[:, None, :], e_shape).ravel()
+    nr = np.broadcast_to(n_idx[:, :, None], n_shape).ravel()
+    nc = np.broadcast_to(n_idx[:, None, :], n_shape).ravel()
+    root = n_idx[0]
+    layout = _Layout(
+        k=_Scatter.of(np.concatenate([er, nr, root]), np.concatenate([ec, nc, root]), nf),
+        m=_Scatter.of(nr, nc, nf),
+    )
+    if len(_LAYOUTS) >= _LAYOUT_CACHE_SIZE:
+        _LAYOUTS.pop(next(iter(_LAYOUTS)))
+    _LAYOUTS[key] = layout
+    return layout
+
+
 # products of values near the ends of the floating-point range overflow: _check_finite reports
 # that as one ModelError instead of numpy's warnings
 @np.errstate(over="ignore", invalid="ignore", divide="ignore")
@@ -570,7 +669,6 @@ def assemble(
     nn = mesh.n_nodes
     ndof = nn * NDOF
     free = _free_dofs(spec, ndof)
-    nf = free.size
     bodies = lumped_bodies(spec, mesh)
     T2 = tension_per_omega2(bodies.m, mesh.radius, mesh.connectivity)
     conn = mesh.connectivity
@@ -580,32 +678,15 @@ def assemble(
     Mb = mass_blocks(bodies)
     Kc = centrifugal_blocks(bodies, mesh.radius)
 
-    # global DOF -> free DOF index (-1 on a fixed DOF)
-    to_free = np.full(ndof, -1)
-    to_free[free] = np.arange(nf)
-    e_idx = to_free[(NDOF * conn[:, :, None] + np.arange(NDOF)).reshape(-1, 3 * NDOF)]
-    n_idx = to_free[(NDOF * np.arange(nn)[:, None] + np.arange(NDOF))]
-    er = np.broadcast_to(e_idx[:, :, None], Ke.shape).ravel()
-    ec = np.broadcast_to(e_idx[:, None, :], Ke.shape).ravel()
-    nr = np.broadcast_to(n_idx[:, :, None], Mb.shape).ravel()
-    nc = np.broadcast_to(n_idx[:, None, :], Mb.shape).ravel()
-    root = n_idx[0]
     springs = np.asarray(spec.root_springs, dtype=float)
-
+    layout = _layout(mesh, free)
     # K0 and K2 on one pattern (element blocks, node blocks, root springs), so that
     # K(Omega) = K0 + Omega^2 K2 keeps it
-    rows = np.concatenate([er, nr, root])
-    cols = np.concatenate([ec, nc, root])
     k0 = np.concatenate([Ke.ravel(), np.zeros(Mb.size), springs])
     k2 = np.concatenate([Kp.ravel(), Kc.ravel(), np.zeros(NDOF)])
-    keep = (rows >= 0) & (cols >= 0)
-    # one COO -> CSR conversion for both: K0 + i K2 sums the duplicates of each part exactly as
-    # two real conversions would, and gives both the same sorted pattern
-    K = sp.csr_matrix(((k0 + 1j * k2)[keep], (rows[keep], cols[keep])), shape=(nf, nf))
-    K0 = sp.csr_matrix((K.data.real.copy(), K.indices, K.indptr), shape=(nf, nf))
-    K2 = sp.csr_matrix((K.data.imag.copy(), K.indices.copy(), K.indptr.copy()), shape=(nf, nf))
-    mkeep = (nr >= 0) & (nc >= 0)
-    M = sp.csr_matrix((Mb.ravel()[mkeep], (nr[mkeep], nc[mkeep])), shape=(nf, nf))
+    K0 = layout.k.matrix(k0)
+    K2 = layout.k.matrix(k2)
+    M = layout.m.matrix(Mb.ravel())
     _check_finite(spec, K0, K2, M)
     return BladeModel(spec=spec, mesh=mesh, M=M, K0=K0, K2=K2, free=free, tension=T2,
                       body_arrays=bodies)

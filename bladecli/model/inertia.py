@@ -356,11 +356,18 @@ def station_bodies(
     J = np.einsum("kij,kj,klj->kil", R, Jd, R)
     node = stations.node
     m = np.bincount(node, weights=wm, minlength=n_nodes)
-    s = np.zeros((n_nodes, 3))
-    np.add.at(s, node, wm[:, None] * f)
-    Jn = np.zeros((n_nodes, 3, 3))
-    np.add.at(Jn, node, J)
-    return BodyArrays(m, s, Jn)
+    return BodyArrays(m, _sum_per_node(node, wm[:, None] * f, n_nodes),
+                      _sum_per_node(node, J, n_nodes))
+
+
+def _sum_per_node(node: np.ndarray, values: np.ndarray, n_nodes: int) -> np.ndarray:
+    """(n_nodes, ...) sums of the stations' ``values`` (k, ...) per node, in station order (as
+    ``np.add.at``, one ``bincount`` per component)."""
+    flat = values.reshape(values.shape[0], -1)
+    out = np.empty((n_nodes, flat.shape[1]))
+    for i in range(flat.shape[1]):
+        out[:, i] = np.bincount(node, weights=flat[:, i], minlength=n_nodes)
+    return out.reshape((n_nodes, *values.shape[1:]))
 
 
 def mass_blocks(bodies: BodyArrays) -> np.ndarray:

@@ -135,10 +135,11 @@ class SectionValues:
     cg: np.ndarray
 
 
-def _segments(table: SectionTable) -> list[tuple[int, int]]:
-    """Pairs of row indices (a, b) with span[a] < span[b]: the linear pieces of the table."""
+def _segment_starts(table: SectionTable) -> np.ndarray:
+    """(pieces,) row index a of every linear piece (a, a + 1) of the table: the rows with
+    span[a] < span[a + 1]."""
     s = table.span
-    return [(i, i + 1) for i in range(table.rows - 1) if s[i + 1] > s[i]]
+    return np.flatnonzero(s[1:] > s[:-1])
 
 
 def interpolation_weights(
@@ -161,15 +162,19 @@ def interpolation_weights(
     if table.rows == 1:
         idx = np.zeros(span.shape, dtype=int)
         return idx, idx, np.zeros(span.shape)
-    segs = np.array(_segments(table), dtype=int).reshape(-1, 2)
-    starts = table.span[segs[:, 0]]
-    ends = table.span[segs[:, 1]]
-    sides = np.broadcast_to(np.asarray(side), span.shape)
-    k = np.where(sides > 0, np.searchsorted(starts, span, side="right") - 1,
-                 np.searchsorted(ends, span, side="left"))
-    k = np.clip(k, 0, len(segs) - 1)
-    idx_a = segs[k, 0]
-    idx_b = segs[k, 1]
+    first = _segment_starts(table)
+    starts = table.span[first]
+    ends = table.span[first + 1]
+    if np.ndim(side) == 0:
+        k = (np.searchsorted(starts, span, side="right") - 1 if side > 0
+             else np.searchsorted(ends, span, side="left"))
+    else:
+        sides = np.broadcast_to(np.asarray(side), span.shape)
+        k = np.where(sides > 0, np.searchsorted(starts, span, side="right") - 1,
+                     np.searchsorted(ends, span, side="left"))
+    k = np.clip(k, 0, first.size - 1)
+    idx_a = first[k]
+    idx_b = idx_a + 1
     w = (span - table.span[idx_a]) / (table.span[idx_b] - table.span[idx_a])
     return idx_a, idx_b, np.clip(w, 0.0, 1.0)
 

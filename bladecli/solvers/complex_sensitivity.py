@@ -248,7 +248,7 @@ def complex_sensitivities(
     model = qm.model
     rpm = model.spec.rpm if rpm is None else float(rpm)
     omega = rpm_to_rad_s(rpm)
-    n_mass = int(np.count_nonzero(np.abs(model.M).sum(axis=1).A1 > 0.0))
+    n_mass = model.n_inertial
     sol = solve_complex(qm, omega, min(count + 1, n_mass), left=True)
     result = modes_of(qm, sol, omega)
     listed = dataclasses.replace(result, modes=result.modes[:count])

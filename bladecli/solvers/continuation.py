@@ -296,7 +296,7 @@ class Tailor:
             model0, steady0 = self._steady_model(spec, None)
         else:
             model0 = assemble(spec, mesh=self.mesh)
-        n_mass = int(np.count_nonzero(np.abs(model0.M).sum(axis=1).A1 > 0.0))
+        n_mass = model0.n_inertial
         probe = solve_modes(model0, rpm=self.rpm, count=min(20, n_mass))
         labels = [m.label for m in probe.modes]
         missing = [k for k in self.keep if k not in labels]

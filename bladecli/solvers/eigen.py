@@ -121,8 +121,13 @@ def _shift(K: sp.spmatrix, M: sp.spmatrix, omega_rad_s: float) -> float:
     transformed problem. The lowest eigenvalues then carry an absolute error of about
     eps * |sigma|.
     """
-    kd = np.abs(K.diagonal())
-    md = M.diagonal()
+    return _shift_of(K.diagonal(), M.diagonal(), omega_rad_s)
+
+
+def _shift_of(k_diagonal: np.ndarray, m_diagonal: np.ndarray, omega_rad_s: float) -> float:
+    """`_shift` from the (n,) diagonals of K and M."""
+    kd = np.abs(k_diagonal)
+    md = m_diagonal
     ratio = float(kd.max() / md.max()) if md.max() > 0 else 1.0
     return -(1.0e-3 * omega_rad_s**2 + 1.0e-10 * ratio + 1.0e-12)
 
@@ -191,6 +196,23 @@ def _dense(
     return nu, B @ V, None
 
 
+class _Operator(spla.LinearOperator):
+    """A real (n, n) operator for ARPACK that calls ``apply`` on each vector as it is: ARPACK
+    passes (n,) vectors, so LinearOperator's shape checks and reshapes (a few microseconds per
+    call, tens of calls per solve) are not needed."""
+
+    def __init__(self, n: int, apply: Callable[[np.ndarray], np.ndarray]) -> None:
+        super().__init__(dtype=np.dtype(float), shape=(n, n))
+        self._apply = apply
+
+    def _matvec(self, x: np.ndarray) -> np.ndarray:
+        return self._apply(np.ravel(x))
+
+    def matvec(self, x: np.ndarray) -> np.ndarray:
+        """``apply(x)`` for an (n,) vector."""
+        return self._apply(x)
+
+
 def _eigs(
     matvec, n: int, k: int, v0: np.ndarray | None, tol: float = 1e-12
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -201,7 +223,7 @@ def _eigs(
     invariant subspace, and a smaller basis of k + max(10, k/2) vectors then converges in fewer
     operator applications (measured: 42 instead of 54 for 26 modes of a 200-element blade).
     """
-    op = spla.LinearOperator((n, n), matvec=matvec, dtype=float)
+    op = _Operator(n, matvec)
     k = min(k, n - 2)
     if v0 is None:
         # a fixed pseudo-random start: ARPACK's own would differ from call to call, and the
@@ -344,11 +366,15 @@ def _refine(
             V, u_first = VU[:, :1], VU[:, 1]
         else:
             V = lu.solve(MQ)
-        S = MQ.T @ V
+        MQt = np.ascontiguousarray(MQ.T)
+        S = MQt @ V
         with np.errstate(over="ignore"):  # an overflowing determinant is not zero: S is usable
             singular = not np.all(np.isfinite(S)) or abs(np.linalg.det(S)) == 0.0
         if singular:
             continue
+        # the border's Schur complement: a 1 x 1 one (a simple eigenvalue) is a division
+        border = (lambda b, s=float(S[0, 0]): b / s) if c == 1 else functools.partial(
+            np.linalg.solve, S)
         for col, j in enumerate(g):
             x = Q[:, col].copy()
             lj = float(lam_out[j])
@@ -364,7 +390,7 @@ def _refine(
                     u = lu.solve(r)
                 # [[K - lam0 M, -M Q], [(M Q)^T, 0]] [dx; dmu] = [-r; e - (M Q)^T x] by block
                 # elimination on the LU of K - lam0 M; dmu[col] is the eigenvalue update
-                dmu = np.linalg.solve(S, target - MQ.T @ x + MQ.T @ u)
+                dmu = border(target - MQt @ x + MQt @ u)
                 dl = float(dmu[col])
                 if not np.isfinite(dl) or abs(dl) > previous:
                     break
@@ -493,7 +519,11 @@ def newton_pairs(
 
 
 def _realify(X: np.ndarray) -> np.ndarray:
-    """Rotate each complex eigenvector so that its largest entry is real, then drop Im."""
+    """Rotate each complex eigenvector so that its largest entry is real, then drop Im.
+
+    Column by column: a complex array times a scalar and times a broadcast row take different
+    numpy loops, which round differently, and the Newton polish of a badly conditioned blade
+    amplifies such last-bit differences of its start (see `_refine`)."""
     out = np.empty(X.shape)
     for j in range(X.shape[1]):
         x = X[:, j]
@@ -677,25 +707,35 @@ def solve(
         raise SolverError(f"unknown eigen-solver method {method!r}; use auto, dense or sparse")
     if (problem := speed_problem(omega_rad_s)) is not None:
         raise SolverError(problem)
+    # K(Omega) as values on the model's pattern (built once per model): the sparse path never
+    # forms the matrix, the dense path and the polish make it from these values
+    pattern = model.pattern
     with np.errstate(over="ignore", invalid="ignore"):
-        K = model.stiffness(omega_rad_s)
-    if not np.all(np.isfinite(K.data)):
+        kvals = pattern.values(omega_rad_s**2)
+    if not np.all(np.isfinite(kvals)):
         raise SolverError(
             f"the stiffness K0 + Omega^2 K2 at {omega_rad_s:g} rad/s overflows the "
             "floating-point range (about 1.8e308): the rotor speed is too large for this blade"
         )
     M = model.M
-    n_mass = int(np.count_nonzero(np.abs(M).sum(axis=1).A1 > 0.0))
+    n_mass = model.n_inertial
     if count > n_mass:
         raise SolverError(
             f"{count} modes asked but the model has only {n_mass} DOFs with inertia; "
             "use fewer modes or more elements"
         )
-    sigma = _shift(K, M, omega_rad_s)
+    sigma = _shift_of(pattern.diagonal(kvals), pattern.diagonal(pattern.m), omega_rad_s)
     pad = min(count + 6, n_mass)
     use_dense = method == "dense" or (method == "auto" and n <= DENSE_MAX_DOF) or pad > n - 2
     check_size(count, n, pad, use_dense)
+    # K as a matrix for the dense solver and the polish (not for ARPACK), without the entries
+    # that are zero at this speed: the polish's extended-precision sums (``np.add.reduceat``,
+    # pairwise) then add the same terms in the same order as before the pattern was shared
+    K = pattern.csr(kvals) if use_dense or refine else None
+    if K is not None:
+        K.eliminate_zeros()
     if use_dense:
+        assert K is not None
         nu, X, Y = _dense(K, M, sigma, left)
         solver = "dense"
     else:
@@ -703,7 +743,7 @@ def solve(
         # with the Newton polish ARPACK need not converge fully: 1e-9 saves a restart
         # (measured: 34 instead of 43 operator applications, 1000 elements), Newton does the rest
         tol = ARPACK_TOL_REFINED if refine else ARPACK_TOL
-        nu, X, Y = _sparse(model.pattern, omega_rad_s**2, sigma, pad, left, v0, tol)
+        nu, X, Y = _sparse(pattern, omega_rad_s**2, sigma, pad, left, v0, tol)
         solver = "sparse"
     # DOFs without inertia give nu ~ 0 (round-off, |nu| ~ 1e-14 max|nu|): drop them, then take
     # the lowest omega^2. A divergent mode (omega^2 < sigma, nu < 0) is kept and sorted first.
@@ -745,8 +785,7 @@ def solve(
         todo = np.flatnonzero(~zero)
         groups = _groups(lam[todo], clustered[todo])
         if todo.size:
-            pattern = model.pattern
-            kvals = pattern.values(omega_rad_s**2)
+            assert K is not None
             lam_r, Xr[:, todo] = _refine(pattern, kvals, K, M, lam[todo], Xr[:, todo], 4,
                                          groups)
             if Yr is not None:

@@ -396,7 +396,7 @@ def frequency_sensitivities(
         SolverError: a repeated eigenvalue among the selected modes, or a solver failure.
     """
     seen = parse_parameters(params)
-    n_mass = int(np.count_nonzero(np.abs(model.M).sum(axis=1).A1 > 0.0))
+    n_mass = model.n_inertial
     # one mode more than asked, so that the gap above the highest selected mode is known
     result = solve_modes(model, rpm=rpm, count=min(count + 1, n_mass))
     listed = dataclasses.replace(result, modes=result.modes[:count])

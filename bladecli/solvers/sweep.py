@@ -80,11 +80,6 @@ class _State:
     X: np.ndarray
 
 
-def _n_inertial(model: BladeModel) -> int:
-    """Number of free DOFs that carry inertia (the most modes a solve can return)."""
-    return int(np.count_nonzero(np.abs(model.M).sum(axis=1).A1 > 0.0))
-
-
 def label_speed(rpm: np.ndarray, nominal_rpm: float) -> float:
     """The speed at which curves are labelled: the nominal one, clipped to the sweep.
 
@@ -194,7 +189,7 @@ def fan_plot(
     speeds = np.asarray(rpm, dtype=float)
     _validate(speeds, count, max_n)
     nominal = float(model.spec.rpm if nominal_rpm is None else nominal_rpm)
-    n_mass = _n_inertial(model)
+    n_mass = model.n_inertial
     if count > n_mass:
         raise SolverError(
             f"{count} modes asked but the model has only {n_mass} DOFs with inertia; "
