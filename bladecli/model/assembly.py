@@ -595,10 +595,41 @@ class _Scatter:
 @dataclass(frozen=True)
 class _Layout:
     """The scatters of `assemble`: K0 and K2 (element blocks, node blocks, root springs, one
-    pattern) and M (node blocks)."""
+    pattern) and M (node blocks), and what `Pattern` needs beyond the values.
+
+    Attributes:
+        k, m: the scatters.
+        rows: (nnz,) row of every entry of K's pattern.
+        m_slot: (nnz of M,) position of every entry of M in K's pattern (M's node blocks are
+            part of it).
+        kl, ku: lower and upper bandwidth of K's pattern.
+    """
 
     k: _Scatter
     m: _Scatter
+    rows: np.ndarray
+    m_slot: np.ndarray
+    kl: int
+    ku: int
+
+    @classmethod
+    def of(cls, k: _Scatter, m: _Scatter) -> _Layout:
+        """The layout of the two scatters (M's pattern inside K's)."""
+        n = k.n
+        rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(k.indptr))
+        keys = rows * n + k.indices
+        m_rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(m.indptr))
+        m_slot = np.searchsorted(keys, m_rows * n + m.indices)
+        d = rows - k.indices
+        return cls(k, m, rows, m_slot, int(max(d.max(initial=0), 0)),
+                   int(max((-d).max(initial=0), 0)))
+
+    def pattern(self, K0: sp.csr_matrix, K2: sp.csr_matrix, M: sp.csr_matrix) -> Pattern:
+        """The `Pattern` of matrices built by `k` and `m` (as `Pattern.of` finds it)."""
+        m = np.zeros(K0.data.size)
+        m[self.m_slot] += M.data
+        return Pattern(self.k.n, K0.indptr, K0.indices, self.rows, K0.data, K2.data, m,
+                       self.kl, self.ku)
 
 
 _LAYOUTS: dict[tuple[bytes, bytes, int], _Layout] = {}
@@ -627,9 +658,9 @@ def _layout(mesh: Mesh, free: np.ndarray) -> _Layout:
     nr = np.broadcast_to(n_idx[:, :, None], n_shape).ravel()
     nc = np.broadcast_to(n_idx[:, None, :], n_shape).ravel()
     root = n_idx[0]
-    layout = _Layout(
-        k=_Scatter.of(np.concatenate([er, nr, root]), np.concatenate([ec, nc, root]), nf),
-        m=_Scatter.of(nr, nc, nf),
+    layout = _Layout.of(
+        _Scatter.of(np.concatenate([er, nr, root]), np.concatenate([ec, nc, root]), nf),
+        _Scatter.of(nr, nc, nf),
     )
     if len(_LAYOUTS) >= _LAYOUT_CACHE_SIZE:
         _LAYOUTS.pop(next(iter(_LAYOUTS)))
@@ -688,8 +719,12 @@ def assemble(
     K2 = layout.k.matrix(k2)
     M = layout.m.matrix(Mb.ravel())
     _check_finite(spec, K0, K2, M)
-    return BladeModel(spec=spec, mesh=mesh, M=M, K0=K0, K2=K2, free=free, tension=T2,
-                      body_arrays=bodies)
+    model = BladeModel(spec=spec, mesh=mesh, M=M, K0=K0, K2=K2, free=free, tension=T2,
+                       body_arrays=bodies)
+    # the cached `BladeModel.pattern`, from the mesh's layout instead of a search of the
+    # matrices (a copy by dataclasses.replace computes its own)
+    model.__dict__["pattern"] = layout.pattern(K0, K2, M)
+    return model
 
 
 def _check_finite(spec: BladeSpec, K0: sp.spmatrix, K2: sp.spmatrix, M: sp.spmatrix) -> None:

@@ -54,7 +54,12 @@ def root_damper_matrix(spec: BladeSpec, free: np.ndarray) -> sp.csr_matrix:
     c = np.zeros(free.size)
     root = free < NDOF
     c[root] = np.asarray(spec.root_dampers, dtype=float)[free[root]]
-    return sp.diags(c, format="csr")
+    # the non-zero entries only, as sp.diags(c, format="csr") stores them (without its cost)
+    on = np.flatnonzero(c)
+    indptr = np.zeros(free.size + 1, dtype=np.int32)
+    indptr[on + 1] = 1
+    return sp.csr_matrix((c[on], on.astype(np.int32), np.cumsum(indptr, dtype=np.int32)),
+                         shape=(free.size, free.size))
 
 
 def damped_stiffness_spec(spec: BladeSpec, mu: np.ndarray) -> BladeSpec:
