@@ -39,6 +39,20 @@ def median_time(fn: Callable[[], object], repeat: int, *, warmup: int = 1) -> fl
     return statistics.median(times)
 
 
+def interleaved(fns: dict[str, Callable[[], object]], repeat: int) -> dict[str, float]:
+    """Median wall time of each callable, s, the callables alternating run by run (one untimed
+    call each first): on a shared machine a load that comes and goes then hits all alike."""
+    for fn in fns.values():
+        fn()
+    times: dict[str, list[float]] = {k: [] for k in fns}
+    for _ in range(repeat):
+        for k, fn in fns.items():
+            t0 = time.perf_counter()
+            fn()
+            times[k].append(time.perf_counter() - t0)
+    return {k: statistics.median(v) for k, v in times.items()}
+
+
 def table(headers: Sequence[str], rows: Sequence[Sequence[object]]) -> str:
     """A Markdown table (right-aligned numbers)."""
     cells = [[str(c) for c in row] for row in rows]

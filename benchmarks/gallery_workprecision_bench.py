@@ -46,12 +46,9 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import re
-import statistics
 import sys
 import tempfile
-import time
 import warnings
-from collections.abc import Callable
 from pathlib import Path
 
 import _common  # sets the BLAS threads: keep before numpy
@@ -115,19 +112,6 @@ def pyb_frequencies(kind: str, source: Path, rpm: float, nodes: int) -> np.ndarr
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         return np.asarray(model.run(n_modes=COUNT).frequencies[:COUNT])
-
-
-def interleaved(fns: dict[str, Callable[[], object]], repeat: int) -> dict[str, float]:
-    """Median wall time of each callable, s, the callables alternating run by run."""
-    for fn in fns.values():
-        fn()
-    times: dict[str, list[float]] = {k: [] for k in fns}
-    for _ in range(repeat):
-        for k, fn in fns.items():
-            t0 = time.perf_counter()
-            fn()
-            times[k].append(time.perf_counter() - t0)
-    return {k: statistics.median(v) for k, v in times.items()}
 
 
 def blade(name: str, args: argparse.Namespace, folder: Path) -> list[tuple]:
@@ -220,7 +204,7 @@ def blade(name: str, args: argparse.Namespace, folder: Path) -> list[tuple]:
     def p_read() -> object:
         return pybmodes_model(kind, source, rpm, npb + 1)
 
-    t = interleaved({"b_file": b_file, "p_file": p_file, "b_solve": b_solve,
+    t = _common.interleaved({"b_file": b_file, "p_file": p_file, "b_solve": b_solve,
                      "p_solve": p_solve, "b_tol_file": b_tol_file, "b_read": b_read,
                      "p_read": p_read}, args.repeat)
     print(f"to {args.target:g} on the first six modes: bladecli {nb} uniform elements "

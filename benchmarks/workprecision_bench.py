@@ -24,20 +24,32 @@ below the errors compared here); for pyBModes ``RotatingBlade.run(n_modes=6)`` o
 once (section properties and mesh in memory), with its default model checks. A second table
 times the solve alone for a sweep, where bladecli assembles once per mesh and pyBModes
 re-assembles at every speed (it has no other path).
+
+What a user pays (issue 16), the last table: from the deck file on disk to the frequencies, and
+the solve alone from the deck in memory, both tools interleaved run by run. bladecli reads
+decks/uniform-hingeless.yaml (the same blade) at lambda = 12 and runs `run_modes` as
+``blade modes`` does (Newton polish on): ``--elements n`` without the estimate, ``--elements
+n --extrapolate`` (the estimate's Richardson value from n and n/2), ``--tol 1e-4`` (the finest
+mesh) and ``--tol 1e-4 --extrapolate``; pyBModes the ``RotatingBlade`` constructor on its .bmi
+file + ``run(n_modes=6)``, or ``run`` alone on the blade in memory.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib.util
+import re
 import shutil
 import tempfile
 import warnings
+from collections.abc import Callable
 from pathlib import Path
 
 import _common  # sets the BLAS threads: keep before numpy
 import numpy as np
 
+from bladecli.cases.runner import run_modes
+from bladecli.deck.load import load_deck
 from bladecli.model.assembly import assemble
 from bladecli.model.spec import uniform_spec
 from bladecli.solvers.eigen import modes
@@ -147,27 +159,121 @@ sec_loc  str_tw  tw_iner   mass_den  flp_iner  edge_iner  flp_stff   edge_stff  
 """  # noqa: E501
 
 
-def pybmodes_run(elements: int, folder: Path):
-    """A callable for one pyBModes solve at ``elements`` elements, and the flap frequencies."""
-    from pybmodes.models import RotatingBlade
-
+def pybmodes_file(elements: int, folder: Path) -> Path:
+    """The pyBModes input (.bmi and its section file) of ``elements`` uniform elements."""
     el_loc = " ".join(f"{v:.6f}" for v in np.linspace(0.0, 1.0, elements + 1))
     path = folder / f"wright_{elements}.bmi"
     path.write_text(BMI.format(rpm=RPM, radius=L, nselt=elements, el_loc=el_loc))
     (folder / "sec_props.dat").write_text(SEC)
+    return path
+
+
+def pybmodes_read(path: Path):
+    from pybmodes.models import RotatingBlade
+
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        blade = RotatingBlade(path)
+        return RotatingBlade(path)
 
-    def run() -> np.ndarray:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            r = blade.run(n_modes=6)
-        w = 2.0 * np.pi * np.asarray(r.frequencies)
-        flap = [np.linalg.norm(s.flap_disp) > np.linalg.norm(s.lag_disp) for s in r.shapes]
-        return w[np.array(flap)][:3]
 
-    return run
+def pybmodes_solve(blade) -> np.ndarray:
+    """pyBModes' first three flap frequencies, rad/s, of a blade in memory."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        r = blade.run(n_modes=6)
+    w = 2.0 * np.pi * np.asarray(r.frequencies)
+    flap = [np.linalg.norm(s.flap_disp) > np.linalg.norm(s.lag_disp) for s in r.shapes]
+    return w[np.array(flap)][:3]
+
+
+def pybmodes_run(elements: int, folder: Path):
+    """A callable for one pyBModes solve at ``elements`` elements, and the flap frequencies."""
+    blade = pybmodes_read(pybmodes_file(elements, folder))
+    return lambda: pybmodes_solve(blade)
+
+
+def wright_deck(folder: Path) -> Path:
+    """decks/uniform-hingeless.yaml (the Wright blade) at lambda = Omega = 12 rad/s."""
+    text = (Path(__file__).resolve().parents[1] / "decks" / "uniform-hingeless.yaml").read_text(
+        encoding="utf-8")
+    text, n = re.subn(r"(?m)^(\s+rpm:\s*)[-+0-9.eE]+.*$",
+                      rf"\g<1>{RPM!r}  # rev/min, Omega = 12 rad/s (lambda = 12)", text)
+    assert n == 1
+    path = folder / "wright-lambda12.yaml"
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def deck_flap(result, extrapolated: bool) -> np.ndarray:
+    """The three flap frequencies, rad/s, of a `run_modes` result (or its extrapolation)."""
+    out = []
+    for lab in LABELS:
+        j = next(i for i, m in enumerate(result.modes) if m.label == lab)
+        hz = result.accuracy.extrapolated_hz[j] if extrapolated else result.modes[j].frequency_hz
+        out.append(2.0 * np.pi * hz)
+    return np.array(out)
+
+
+def user_cases(path: Path, ref: np.ndarray) -> list[tuple[str, float, object]]:
+    """``blade modes`` ways to 1e-4 on the deck file: (name, max error, run_modes keywords)."""
+    deck = load_deck(path)
+    cases = []
+
+    def add(name: str, extrapolated: bool, **kw) -> float:
+        err = float(np.abs(deck_flap(run_modes(deck, count=5, **kw), extrapolated) / ref - 1
+                           ).max())
+        cases.append((name, err, (extrapolated, kw)))
+        return err
+
+    for n in (24, 28, 32, 36, 40):  # the coarsest uniform mesh below the target
+        if add(f"--elements {n} --no-estimate", False, elements=n) <= TARGET:
+            break
+    for n in (8, 10, 12, 14, 16, 20):  # even: the half mesh is nested
+        if add(f"--elements {n} --extrapolate", True, elements=n, estimate=True) <= TARGET:
+            break
+    add(f"--tol {TARGET:g}", False, tol=TARGET)
+    add(f"--tol {TARGET:g} --extrapolate", True, tol=TARGET)
+    add(f"--tol {10 * TARGET:g} --extrapolate", True, tol=10 * TARGET)
+    return cases
+
+
+def user_table(ref: np.ndarray, repeat: int, have_pybmodes: bool, tmp: Path) -> None:
+    """What a user pays: deck file -> frequencies and the solve alone, interleaved."""
+    path = wright_deck(tmp)
+    deck = load_deck(path)
+    cases = [c for c in user_cases(path, ref) if c[1] <= TARGET]
+    fns: dict[str, Callable[[], object]] = {}
+    for name, _, (_, kw) in cases:
+        fns[f"{name}|file"] = lambda kw=kw: run_modes(load_deck(path), count=5, **kw)
+        fns[f"{name}|solve"] = lambda kw=kw: run_modes(deck, count=5, **kw)
+    fns["read|file"] = lambda: load_deck(path)
+    pyb_name = None
+    if have_pybmodes:
+        for n in (10, 11, 12, 13, 14):
+            p_path = pybmodes_file(n, tmp)
+            blade = pybmodes_read(p_path)
+            err = float(np.abs(pybmodes_solve(blade) / ref - 1).max())
+            if err <= TARGET:
+                pyb_name = f"pyBModes, {n} elements"
+                cases.append((pyb_name, err, None))
+                fns[f"{pyb_name}|file"] = lambda p=p_path: pybmodes_solve(pybmodes_read(p))
+                fns[f"{pyb_name}|solve"] = lambda b=blade: pybmodes_solve(b)
+                fns["pyread|file"] = lambda p=p_path: pybmodes_read(p)
+                break
+    med = _common.interleaved(fns, repeat)
+    print(f"## what a user pays: deck file -> frequencies, and the solve alone (interleaved, "
+          f"median of {repeat}; conditions: {_common.conditions()})")
+    print(f"reading the deck: bladecli load_deck {1e3 * med['read|file']:.2f} ms" + (
+        f", pyBModes RotatingBlade(.bmi) {1e3 * med['pyread|file']:.2f} ms" if pyb_name else ""))
+    rows = []
+    for name, err, _ in cases:
+        f, s_ = med[f"{name}|file"], med[f"{name}|solve"]
+        ratio = "" if pyb_name is None else (
+            f"{med[f'{pyb_name}|file'] / f:.2f}x", f"{med[f'{pyb_name}|solve'] / s_:.2f}x")
+        rows.append((name if name.startswith("pyBModes") else f"bladecli {name}", f"{err:.1e}",
+                     f"{1e3 * f:.2f}", f"{1e3 * s_:.2f}", *(ratio or ("", ""))))
+    print(_common.table(("way", "max err", "file ms", "solve ms", "pyBModes / it, file",
+                         "pyBModes / it, solve"), rows))
 
 
 def main() -> None:
@@ -253,6 +359,9 @@ def main() -> None:
             srows.append((name, label, f"{e:.1e}", f"{1e3 * t:.2f}", f"{1e3 * ts:.2f}"))
     print(_common.table(("tool", "elements", "max err", "one speed ms", "per sweep speed ms"),
                         srows[:12]))
+    print()
+    with tempfile.TemporaryDirectory() as tmp:
+        user_table(ref, args.repeat, have_pybmodes, Path(tmp))
 
 
 if __name__ == "__main__":

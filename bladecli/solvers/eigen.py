@@ -291,18 +291,23 @@ class ExtendedMatrix:
         self.indices = A.indices
         self.starts = A.indptr[:-1]
         self.empty = np.diff(A.indptr) == 0
+        # the segments of the non-empty rows only: with empty rows at the end, their starts
+        # (= nnz) would cut the last entry of the last non-empty row
+        self.full = ~self.empty
+        self.full_starts = self.starts[self.full]
+        self.no_empty = not self.empty.any()
 
     def __matmul__(self, x: np.ndarray) -> np.ndarray:
         """A x accumulated in np.longdouble, x (n,) or (n, p)."""
         xl = x.astype(np.longdouble)
-        out = np.zeros((self.shape[0], *x.shape[1:]), dtype=np.longdouble)
         if self.data.size == 0:
-            return out
+            return np.zeros((self.shape[0], *x.shape[1:]), dtype=np.longdouble)
         data = self.data if x.ndim == 1 else self.data[:, None]
-        # the segments of the non-empty rows only: with empty rows at the end, their starts
-        # (= nnz) would cut the last entry of the last non-empty row
-        full = ~self.empty
-        out[full] = np.add.reduceat(data * xl[self.indices], self.starts[full], axis=0)
+        sums = np.add.reduceat(data * xl[self.indices], self.full_starts, axis=0)
+        if self.no_empty:
+            return sums
+        out = np.zeros((self.shape[0], *x.shape[1:]), dtype=np.longdouble)
+        out[self.full] = sums
         return out
 
 
