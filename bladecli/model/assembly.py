@@ -354,6 +354,12 @@ class Pattern:
             return None
         n = K0.shape[0]
         rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(K0.indptr))
+        d = rows - K0.indices
+        kl = int(max(d.max(initial=0), 0))
+        ku = int(max((-d).max(initial=0), 0))
+        if np.array_equal(M.indptr, K0.indptr) and np.array_equal(M.indices, K0.indices):
+            # M already on the pattern (the model about a steady state)
+            return cls(n, K0.indptr, K0.indices, rows, K0.data, K2.data, M.data, kl, ku)
         keys = rows * n + K0.indices
         Mc = M.tocoo()
         mkeys = Mc.row.astype(np.int64) * n + Mc.col
@@ -363,9 +369,6 @@ class Pattern:
             return None
         m = np.zeros(keys.size)
         np.add.at(m, pos, Mc.data)
-        d = rows - K0.indices
-        kl = int(max(d.max(initial=0), 0))
-        ku = int(max((-d).max(initial=0), 0))
         return cls(n, K0.indptr, K0.indices, rows, K0.data, K2.data, m, kl, ku)
 
     def values(self, omega2: float, shift: float = 0.0) -> np.ndarray:

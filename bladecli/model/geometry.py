@@ -135,6 +135,23 @@ def tangent_operator(theta: np.ndarray) -> np.ndarray:
     return np.eye(3) + c1[..., None, None] * W + c2[..., None, None] * (W @ W)
 
 
+def rotation_and_tangent(theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """`rotation_matrix` and `tangent_operator` of the same rotation vectors, sharing their
+    coefficients and ``[theta x]^2`` (the two are needed together at every evaluation point).
+
+    Returns:
+        (..., 3, 3) R and (..., 3, 3) T.
+    """
+    a2 = np.einsum("...i,...i->...", theta, theta)
+    s0, c1, c2 = _coefficients(a2)
+    W = skews(theta)
+    W2 = W @ W
+    eye = np.eye(3)
+    c1 = c1[..., None, None]
+    return (eye + s0[..., None, None] * W + c1 * W2,
+            eye + c1 * W + c2[..., None, None] * W2)
+
+
 def rotation_vector(R: np.ndarray) -> np.ndarray:
     """The rotation vector of a rotation matrix (inverse of `rotation_matrix`, angles < pi).
 

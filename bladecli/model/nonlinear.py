@@ -61,7 +61,7 @@ from bladecli.model.assembly import (
     NDOF,
     BladeModel,
     Mesh,
-    block_matrix,
+    Pattern,
     build_mesh,
     evaluation_stiffnesses,
     lumped_bodies,
@@ -70,7 +70,9 @@ from bladecli.model.assembly import (
 from bladecli.model.beam import XI_EVAL, shape_functions
 from bladecli.model.geometry import (
     Axis,
+    rotation_and_tangent,
     rotation_matrix,
+    skews,
     tangent_operator,
 )
 from bladecli.model.inertia import BodyArrays, Stations, mass_blocks
@@ -81,15 +83,34 @@ _EZ = np.array([0.0, 0.0, 1.0])
 _PLANE = np.array([1.0, 1.0, 0.0])
 _H = 1e-30
 """Complex step: far below round-off of any term, so the derivative is exact to round-off."""
-_MOVE_COLUMNS = np.array([6 * i + d for i in range(3) for d in range(3)])
-_TURN_COLUMNS = _MOVE_COLUMNS + 3
-"""Columns of an element's 18 DOFs that move its nodes and that turn them."""
 _COLOURS = 5
 """Nodes n and n + 5 never share an element: a colouring of the Jacobian's columns."""
 
 _NE = np.stack([shape_functions(x)[0] for x in XI_EVAL])  # (2, 3) N_i(xi_k)
 _DNE = np.stack([shape_functions(x)[1] for x in XI_EVAL])  # (2, 3) dN_i/dxi(xi_k)
 _DN_NODES = np.stack([shape_functions(x)[1] for x in (-1.0, 0.0, 1.0)])  # (3, 3) at the nodes
+
+
+def _selections() -> tuple[np.ndarray, ...]:
+    """Maps from an element's 18 DOFs (x_a, theta_a, x_b, theta_b, x_c, theta_c) to the
+    interpolated position and rotation vector at the two evaluation points and to their
+    derivatives in xi: (2, 3, 18) each (divide the xi-derivatives by the Jacobian)."""
+    out = np.zeros((4, 2, 3, 3 * NDOF))
+    for i in range(3):
+        for k in range(2):
+            out[0, k, :, NDOF * i:NDOF * i + 3] = _NE[k, i] * np.eye(3)
+            out[1, k, :, NDOF * i + 3:NDOF * i + 6] = _NE[k, i] * np.eye(3)
+            out[2, k, :, NDOF * i:NDOF * i + 3] = _DNE[k, i] * np.eye(3)
+            out[3, k, :, NDOF * i + 3:NDOF * i + 6] = _DNE[k, i] * np.eye(3)
+    return tuple(out)
+
+
+_SELECT = _selections()
+"""Position, rotation-vector and their xi-derivative maps of `NonlinearBlade.element_tangent`."""
+_NODE_X = np.zeros((3, 3, 3 * NDOF))
+"""(3 nodes, 3, 18): the position of each node of an element among its 18 DOFs."""
+for _i in range(3):
+    _NODE_X[_i, :, NDOF * _i:NDOF * _i + 3] = np.eye(3)
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -162,6 +183,44 @@ def _log_small(R: np.ndarray) -> np.ndarray:
     if not np.iscomplexobj(s2):
         f = f.real
     return 0.5 * f[..., None] * w
+
+
+@dataclass(frozen=True)
+class TangentLayout:
+    """The sparsity of `NonlinearBlade.jacobian` (all DOFs, sorted CSR) and of its free part.
+
+    Attributes:
+        scatter: (18 * 18 * n_elements + 36 * n_nodes,) position in the CSR data of every entry
+            of the element blocks, then the node blocks (duplicates summed by ``bincount``).
+        indices, indptr: the CSR structure.
+        free: positions in the CSR data of the entries on free rows and columns, in the order
+            of ``pattern`` (the free part's sorted CSR).
+        pattern: the free part's `Pattern` (band layout for the banded LU of Newton's steps).
+        blocks: (n_blocks, 6, 6) positions in the CSR data of each node pair's 6 x 6 block.
+        pairs: (n_blocks, 2) the row and column node of each block.
+        diagonal: (n_nodes,) the block of each node with itself, in node order.
+    """
+
+    scatter: np.ndarray
+    indices: np.ndarray
+    indptr: np.ndarray
+    free: np.ndarray
+    pattern: Pattern
+    blocks: np.ndarray
+    pairs: np.ndarray
+    diagonal: np.ndarray
+
+    def holds(self, A: sp.csr_matrix) -> bool:
+        """Whether a CSR matrix has this structure."""
+        return (A.nnz == self.indices.size and np.array_equal(A.indptr, self.indptr)
+                and np.array_equal(A.indices, self.indices))
+
+    def free_csr(self, data: np.ndarray) -> sp.csr_matrix:
+        """The free part of a matrix with these CSR values, as a sorted CSR matrix."""
+        p = self.pattern
+        A = sp.csr_matrix((data[self.free], p.indices, p.indptr), shape=(p.n, p.n))
+        A.has_sorted_indices = True
+        return A
 
 
 @dataclass(frozen=True)
@@ -337,8 +396,8 @@ class NonlinearBlade:
         points, (B, ne, 2, 3, 3) and (B, ne, 2, 3), from the nodes' rotation vectors."""
         tk = _NE @ te
         dtk = (_DNE @ te) / self.jac[None, :, :, None]
-        Rk = rotation_matrix(tk) @ self.eval_frames
-        Tk = tangent_operator(tk)
+        Rk, Tk = rotation_and_tangent(tk)
+        Rk = Rk @ self.eval_frames
         kap = (self._eval_frames_T @ (np.swapaxes(Tk, -1, -2) @ dtk[..., None]))[..., 0]
         return Rk, kap
 
@@ -368,6 +427,83 @@ class NonlinearBlade:
         h[:, :, 2, :3] = -FII
         h[:, :, 2, 3:] = -_cross(pII - xe[:, :, 2], FII) - MII
         return h
+
+    def element_tangent(self, xe: np.ndarray, te: np.ndarray,
+                        preload: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Analytic derivative of every element's loads (eq. N3) with respect to its nodes.
+
+        The variation of eq. N1-N3 at each evaluation point k, with the spatial rotation
+        increment ``dphi_k = T(theta_k) dtheta_k`` (`tangent_operator`):
+
+        * strain ``eps = R_k^T p' - e1``: ``d eps = R_k^T (dp' + [p' x] dphi_k)``;
+        * curvature ``kappa = R0_k^T T(theta_k)^T theta_k'``: ``d kappa = R0_k^T (A_k dtheta_k
+          + T(theta_k)^T dtheta_k')`` with ``A_k = d(T(theta)^T v)/d theta`` at v = theta_k'
+          (the one term without a short closed form: three complex steps of T on the
+          evaluation points alone, exact to round-off);
+        * section loads ``L = D [eps; kappa]`` (+ preload), ``F = R_k L_F``, ``M = R_k L_M``:
+          ``dF = R_k dL_F - [F x] dphi_k`` (the turn of the loads with the section: the
+          geometric stiffness of the actual internal loads, preload included);
+        * the volumes' loads of eq. N3, whose arms ``p_k - x_i`` vary by ``dp_k - dx_i``.
+
+        Equal to the complex-step derivative of `element_loads` to round-off (tests), at a
+        fifth of its cost.
+
+        Args:
+            xe, te: (n_elements, 3, 3) real positions and rotation vectors of the three nodes.
+            preload: see `internal_loads`.
+
+        Returns:
+            Ke: (n_elements, 18, 18) d h / d (x_a, theta_a, x_b, theta_b, x_c, theta_c), rows
+            as `element_loads` (node by node, force then moment); h: (n_elements, 3, 6) the
+            loads themselves.
+        """
+        jac = self.jac[:, :, None, None]
+        tk = _NE @ te  # (ne, 2, 3)
+        dtk = (_DNE @ te) / self.jac[:, :, None]
+        Rk, Tk = rotation_and_tangent(tk)
+        Rk = Rk @ self.eval_frames
+        E0T = self._eval_frames_T
+        p = _NE @ xe
+        dp = (_DNE @ xe) / self.jac[:, :, None]
+        kap = (E0T @ (np.swapaxes(Tk, -1, -2) @ dtk[..., None]))[..., 0]
+        eps = (np.swapaxes(Rk, -1, -2) @ dp[..., None])[..., 0] - _E1
+        loads = (self.D @ np.concatenate([eps, kap], axis=-1)[..., None])[..., 0]
+        if preload is not None:
+            loads = loads + preload
+        F = (Rk @ loads[..., :3, None])[..., 0]
+        M = (Rk @ loads[..., 3:, None])[..., 0]
+        # A_k = d (T(theta)^T v) / d theta at theta_k, v = theta_k'
+        step = tk[None] + (1j * _H) * np.eye(3)[:, None, None, :]
+        TvT = (np.swapaxes(tangent_operator(step), -1, -2) @ dtk[None, ..., None])[..., 0]
+        A = np.moveaxis(TvT.imag / _H, 0, -1)  # (ne, 2, 3 components, 3 directions)
+        S_x, S_t, D_x, D_t = _SELECT
+        dphi = Tk @ S_t  # (ne, 2, 3, 18)
+        deps = np.swapaxes(Rk, -1, -2) @ (D_x / jac + skews(dp) @ dphi)
+        dkap = E0T @ (A @ S_t + np.swapaxes(Tk, -1, -2) @ (D_t / jac))
+        dL = self.D @ np.concatenate([deps, dkap], axis=-2)  # (ne, 2, 6, 18)
+        dF = Rk @ dL[..., :3, :] - skews(F) @ dphi
+        dM = Rk @ dL[..., 3:, :] - skews(M) @ dphi
+        # arms p_k - x_i of the volumes and the moments of F about the nodes (eq. N3)
+        arm = p[:, :, None, :] - xe[:, None, :, :]  # (ne, 2 points, 3 nodes, 3)
+        darm = S_x[:, None] - _NODE_X[None]  # (2, 3, 3, 18)
+        moment = skews(arm) @ dF[:, :, None] - skews(F)[:, :, None] @ darm  # d(arm x F)
+        ne = xe.shape[0]
+        Ke = np.empty((ne, 3, NDOF, 3 * NDOF))
+        Ke[:, 0, :3] = dF[:, 0]
+        Ke[:, 0, 3:] = moment[:, 0, 0] + dM[:, 0]
+        Ke[:, 1, :3] = dF[:, 1] - dF[:, 0]
+        Ke[:, 1, 3:] = dM[:, 1] - dM[:, 0] + moment[:, 1, 1] - moment[:, 0, 1]
+        Ke[:, 2, :3] = -dF[:, 1]
+        Ke[:, 2, 3:] = -moment[:, 1, 2] - dM[:, 1]
+        h = np.empty((ne, 3, NDOF))
+        FI, FII, MI, MII = F[:, 0], F[:, 1], M[:, 0], M[:, 1]
+        h[:, 0, :3] = FI
+        h[:, 0, 3:] = _cross(arm[:, 0, 0], FI) + MI
+        h[:, 1, :3] = FII - FI
+        h[:, 1, 3:] = MII - MI + _cross(arm[:, 1, 1], FII) - _cross(arm[:, 0, 1], FI)
+        h[:, 2, :3] = -FII
+        h[:, 2, 3:] = -_cross(arm[:, 1, 2], FII) - MII
+        return Ke.reshape(ne, 3 * NDOF, 3 * NDOF), h
 
     @cached_property
     def _eval_frames_T(self) -> np.ndarray:
@@ -485,12 +621,11 @@ class NonlinearBlade:
 
     def jacobian(self, q: np.ndarray, omega2: float, preload: np.ndarray | None = None
                  ) -> sp.csr_matrix:
-        """dr/dq at q (all DOFs), exact to round-off by the complex step.
+        """dr/dq at q (all DOFs), exact to round-off.
 
         Each element's loads (eq. N3) depend on its three nodes only, and each body's (eq. N4)
-        on its node: their 18 x 18 and 6 x 6 Jacobians with respect to the nodes' positions
-        and rotation vectors come from 18 and 6 complex perturbations, all elements (nodes) at
-        once (the 9 that move the nodes share the real frames of the unperturbed state). The
+        on its node: their 18 x 18 Jacobians are analytic (`element_tangent`), the bodies'
+        6 x 6 come from 6 complex perturbations, all elements (nodes) at once. The
         root's coordinates (coned-frame displacement, hinge angles), the projection of its rows
         and its springs are applied to the assembled blocks by the chain rule.
 
@@ -506,28 +641,16 @@ class NonlinearBlade:
         x, theta, _ = self.configuration(q[None])
         x, theta = x[0], theta[0]
         conn = self.mesh.connectivity
-        ne, nn = conn.shape[0], self.mesh.n_nodes
-        # 9 perturbations of the nodes' positions (the frames and curvatures stay real and are
-        # computed once) and 9 of their rotation vectors
-        xe0, te0 = x[conn][None], theta[conn][None]
-        pert = np.eye(3 * NDOF).reshape(3 * NDOF, 1, 3, NDOF)
-        move, turn = pert[_MOVE_COLUMNS], pert[_TURN_COLUMNS]
-        h_move = self.element_loads(xe0 + (1j * _H) * move[..., :3], te0, preload,
-                                    self._rotations(te0))
-        h_turn = self.element_loads(xe0, te0 + (1j * _H) * turn[..., 3:], preload)
-        he = np.empty((3 * NDOF, ne, 3, NDOF), dtype=complex)
-        he[_MOVE_COLUMNS], he[_TURN_COLUMNS] = h_move, h_turn  # (18 cols, ne, 3, 6)
-        Ke = (he.imag / _H).reshape(3 * NDOF, ne, 3 * NDOF).transpose(1, 2, 0)
-        M0 = he[0, 0, 0, 3:].real.copy()  # the root node's moment (to O(h^2))
+        nn = self.mesh.n_nodes
+        Ke, h = self.element_tangent(x[conn], theta[conn], preload)
+        M0 = h[0, 0, 3:].copy()  # the root node's moment
         Kn = np.zeros((nn, NDOF, NDOF))
         if omega2 != 0.0:
-            pn = np.eye(NDOF)[:, None, :]
-            xn = x[None] + (1j * _H) * pn[..., :3]
-            Rn = rotation_matrix(theta[None] + (1j * _H) * pn[..., 3:]) @ self.node_frames
+            R, T = rotation_and_tangent(theta)
+            R = R @ self.node_frames
             b = self.bodies
-            bl = body_loads(b.m, b.s, b.J, xn, Rn)
-            Kn = (omega2 / _H) * bl.imag.transpose(1, 2, 0)
-            M0 += omega2 * bl[0, 0, 3:].real
+            Kn = omega2 * body_tangent(b.m, b.s, b.J, x, R, T)
+            M0 += omega2 * body_loads(b.m[:1], b.s[:1], b.J[:1], x[None, :1], R[None, :1])[0, 0, 3:]
         # the root: its columns through x_0 = X_0 + C u and theta_0 = log(C H(a) C^T), its rows
         # projected on the coned frame and the hinge axes (whose turn with a adds dH^T M_0), its
         # springs; node 0 is in element 0 and its own body only
@@ -547,7 +670,45 @@ class NonlinearBlade:
         dH = hinge_axes(da).imag / _H  # (3 perturbations, 3, 3)
         Kn[0][3:, 3:] += np.stack([dH[k].T @ (C.T @ M0) for k in range(3)], axis=1)
         Kn[0] -= np.diag(np.asarray(self.spec.root_springs, dtype=float))
-        return block_matrix(self.mesh, np.arange(nn * NDOF), Ke, node_blocks=Kn)
+        lay = self.tangent_layout
+        data = np.bincount(lay.scatter, weights=np.concatenate([Ke.ravel(), Kn.ravel()]),
+                           minlength=lay.indices.size)
+        return sp.csr_matrix((data, lay.indices, lay.indptr), shape=(self.n_dof, self.n_dof))
+
+    @cached_property
+    def tangent_layout(self) -> TangentLayout:
+        """The sparsity of `jacobian` and of its free part, built once per blade."""
+        conn = self.mesh.connectivity
+        n = self.n_dof
+        idx = (NDOF * conn[:, :, None] + np.arange(NDOF)).reshape(-1, 3 * NDOF)
+        nodes = NDOF * np.arange(self.mesh.n_nodes)[:, None] + np.arange(NDOF)
+        rows = np.concatenate([np.repeat(idx, 3 * NDOF, axis=1).ravel(),
+                               np.repeat(nodes, NDOF, axis=1).ravel()]).astype(np.int64)
+        cols = np.concatenate([np.tile(idx, (1, 3 * NDOF)).ravel(),
+                               np.tile(nodes, (1, NDOF)).ravel()])
+        keys, scatter = np.unique(rows * n + cols, return_inverse=True)
+        r, c = keys // n, keys % n
+        indptr = np.concatenate([[0], np.cumsum(np.bincount(r, minlength=n))]).astype(np.int32)
+        to_free = np.full(n, -1)
+        to_free[self.free] = np.arange(self.free.size)
+        keep = np.flatnonzero((to_free[r] >= 0) & (to_free[c] >= 0))
+        fr, fc = to_free[r[keep]], to_free[c[keep]].astype(np.int32)
+        nf = self.free.size
+        fptr = np.concatenate([[0], np.cumsum(np.bincount(fr, minlength=nf))]).astype(np.int32)
+        zero = np.zeros(keep.size)
+        d = fr - fc
+        pattern = Pattern(nf, fptr, fc, fr, zero, zero, zero, int(max(d.max(initial=0), 0)),
+                          int(max((-d).max(initial=0), 0)))
+        # the 6 x 6 node-pair blocks (every one dense: an element couples its nodes fully)
+        pairs = np.unique(np.concatenate([
+            np.stack([np.repeat(conn, 3, axis=1).ravel(), np.tile(conn, (1, 3)).ravel()], 1),
+            np.stack([np.arange(self.mesh.n_nodes)] * 2, 1)]), axis=0)
+        rr = NDOF * pairs[:, 0, None, None] + np.arange(NDOF)[None, :, None]
+        cc = NDOF * pairs[:, 1, None, None] + np.arange(NDOF)[None, None, :]
+        blocks = np.searchsorted(keys, rr.astype(np.int64) * n + cc)
+        diagonal = np.flatnonzero(pairs[:, 0] == pairs[:, 1])
+        return TangentLayout(scatter.ravel(), c.astype(np.int32), indptr, keep, pattern, blocks,
+                             pairs, diagonal)
 
     def _jacobian_coloured(self, q: np.ndarray, omega2: float,
                            preload: np.ndarray | None = None) -> sp.csr_matrix:
@@ -582,6 +743,10 @@ class NonlinearBlade:
         Returns:
             (n_dof, n_dof) block-diagonal CSR matrix.
         """
+        return _block_diagonal(self._local_blocks(q))
+
+    def _local_blocks(self, q: np.ndarray) -> np.ndarray:
+        """(n_nodes, 6, 6) diagonal blocks of `local_transform`."""
         _, theta, R = self.configuration(q[None])
         theta, R = theta[0], R[0]
         T = tangent_operator(theta)
@@ -590,10 +755,14 @@ class NonlinearBlade:
         blocks[:, :3, :3] = R
         blocks[:, 3:, 3:] = np.linalg.solve(T, R)
         blocks[0] = np.eye(NDOF)
-        return _block_diagonal(blocks)
+        return blocks
 
     def row_transform(self, q: np.ndarray) -> sp.csr_matrix:
         """Projection of the residual rows on the local frames (forces and moments R_n^T)."""
+        return _block_diagonal(self._row_blocks(q))
+
+    def _row_blocks(self, q: np.ndarray) -> np.ndarray:
+        """(n_nodes, 6, 6) diagonal blocks of `row_transform`."""
         _, _, R = self.configuration(q[None])
         nn = self.mesh.n_nodes
         blocks = np.zeros((nn, NDOF, NDOF))
@@ -601,7 +770,27 @@ class NonlinearBlade:
         blocks[:, :3, :3] = RT
         blocks[:, 3:, 3:] = RT
         blocks[0] = np.eye(NDOF)
-        return _block_diagonal(blocks)
+        return blocks
+
+    def local_tangent(self, q: np.ndarray, J: sp.csr_matrix) -> sp.csr_matrix:
+        """``-(row_transform J local_transform)`` on the free DOFs, sorted CSR.
+
+        On the blade's own layout (`jacobian`'s) the node-pair blocks are transformed in one
+        batch and the result shares the free pattern of the layout; any other matrix goes
+        through sparse products.
+        """
+        lay = self.tangent_layout
+        free = self.free
+        if not lay.holds(J):
+            K = -(self.row_transform(q) @ J @ self.local_transform(q))
+            K = K[free][:, free].tocsr()
+            K.sort_indices()
+            return K
+        rows, cols = self._row_blocks(q), self._local_blocks(q)
+        a, b = lay.pairs[:, 0], lay.pairs[:, 1]
+        data = np.empty(lay.indices.size)
+        data[lay.blocks] = -(rows[a] @ J.data[lay.blocks] @ cols[b])
+        return lay.free_csr(data)
 
     def mass_matrix(self, q: np.ndarray) -> sp.csr_matrix:
         """Mass matrix of the linearised model (eq. 24 in the node frames; root in its own
@@ -610,10 +799,20 @@ class NonlinearBlade:
         In its own frame every body has the mass block of the straight model; the root body's
         is mapped to the coned-frame displacements and the hinge angles.
         """
+        return _block_diagonal(self._mass_blocks(q))
+
+    def _mass_blocks(self, q: np.ndarray) -> np.ndarray:
         blocks = mass_blocks(self.bodies)
         G = self.root_body_map(q)
         blocks[0] = G.T @ blocks[0] @ G
-        return _block_diagonal(blocks)
+        return blocks
+
+    def free_mass(self, q: np.ndarray) -> sp.csr_matrix:
+        """`mass_matrix` on the free DOFs, on the free pattern of `tangent_layout`."""
+        lay = self.tangent_layout
+        data = np.zeros(lay.indices.size)
+        data[lay.blocks[lay.diagonal]] = self._mass_blocks(q)
+        return lay.free_csr(data)
 
     def root_body_map(self, q: np.ndarray) -> np.ndarray:
         """Map from the root's coordinates (coned-frame displacement, hinge angles) to the
@@ -660,7 +859,38 @@ def body_loads(m: np.ndarray, s_loc: np.ndarray, J_loc: np.ndarray, x: np.ndarra
     out[..., :3] = (m[None, :, None] * x + S) * _PLANE
     out[..., 3:] = _cross(S, x * _PLANE)
     Jez = np.einsum("bnij,njk,bnk->bni", R, J_loc, R[:, :, 2, :])  # R J R^T e_z
-    out[..., 3:] -= _cross(np.broadcast_to(_EZ, Jez.shape), Jez)
+    out[..., 3] += Jez[..., 1]  # - e_z x (J e_z)
+    out[..., 4] -= Jez[..., 0]
+    return out
+
+
+def body_tangent(m: np.ndarray, s_loc: np.ndarray, J_loc: np.ndarray, x: np.ndarray,
+                 R: np.ndarray, T: np.ndarray) -> np.ndarray:
+    """Derivative of `body_loads` (eq. N4) with respect to each node's position and rotation
+    vector, per Omega^2.
+
+    With ``dphi = T dtheta`` the spatial turn of the body, S = R s, J_w = R J R^T, P the
+    projection on the rotor plane: ``dF = m P dx - P [S x] dphi`` and
+    ``dM = [S x] P dx + ([P x x][S x] + [e_z x][J_w e_z x] - [e_z x] J_w [e_z x]) dphi``.
+
+    Args:
+        m, s_loc, J_loc: the bodies (`body_loads`), n of them.
+        x: (n, 3) positions. R: (n, 3, 3) body frames. T: (n, 3, 3) tangent operators of the
+            nodes' rotation vectors (`tangent_operator`).
+
+    Returns:
+        (n, 6, 6) d(force, moment) / d(x, theta), hub frame.
+    """
+    P = np.diag(_PLANE)
+    S = np.einsum("nij,nj->ni", R, s_loc)
+    Jw = R @ J_loc @ np.swapaxes(R, 1, 2)
+    Ez = skews(_EZ)
+    Sx = skews(S)
+    out = np.empty((x.shape[0], NDOF, NDOF))
+    out[:, :3, :3] = m[:, None, None] * P
+    out[:, :3, 3:] = -P @ Sx @ T
+    out[:, 3:, :3] = Sx @ P
+    out[:, 3:, 3:] = (skews(x * _PLANE) @ Sx + Ez @ skews(Jw[:, :, 2]) - Ez @ Jw @ Ez) @ T
     return out
 
 
@@ -692,12 +922,9 @@ def linearize(blade: NonlinearBlade, q: np.ndarray, omega2: float,
         linear model's tension per Omega^2, is zero: the internal loads are in the state).
     """
     J = blade.jacobian(q, omega2) if jacobian is None else jacobian
-    K = -(blade.row_transform(q) @ J @ blade.local_transform(q))
-    M = blade.mass_matrix(q)
+    K = blade.local_tangent(q, J)
+    M = blade.free_mass(q)
     free = blade.free
-    K = K[free][:, free].tocsr()
-    M = M[free][:, free].tocsr()
-    K.sort_indices()
     K2 = sp.csr_matrix((np.zeros_like(K.data), K.indices, K.indptr), shape=K.shape)
     tension = np.zeros((blade.mesh.n_elements, 2))  # not a K0 + Omega^2 K2 model: unused
     return BladeModel(spec=blade.spec, mesh=blade.mesh, M=M, K0=K, K2=K2, free=free,

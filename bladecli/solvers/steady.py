@@ -23,10 +23,19 @@ of a soft hinged blade, and beyond any rotation on a soft coned hingeless blade)
 step of every speed step therefore uses the tangent with the section loads that balance the new
 centrifugal load in the current geometry (statically determinate from the free tip,
 `NonlinearBlade.equilibrium_loads`), i.e. the pre-stressed linear model; later steps are plain
-Newton with the exact tangent, except that the factorised tangent is kept for as long as each
-step cuts the residual by `CHORD_RATE` (a chord iteration costs one residual, a Jacobian about
-eight). A step that would turn any node by more than `MAX_ROTATION_STEP` halves the
-speed step.
+Newton with the exact tangent, except that the factorised tangent is kept (chord iterations)
+for as long as each step is at most `CHORD_RATE` of the one before and the residual does not
+grow (a chord iteration costs one residual and one banded back-substitution, a tangent about
+four residuals and a factorisation). The step, not the residual, measures the contraction: on
+a blade whose EA is orders above its bending stiffness the residual is dominated by axial
+round-off long before the state has converged (measured on decks/coned-hingeless.yaml: the
+residual fell fourfold over two chord steps that did not shorten). A step that would turn any
+node by more than `MAX_ROTATION_STEP` halves the speed step.
+
+A fan plot (`SteadyTracker`) starts each speed from the states already solved, extrapolated in
+Omega^2, and chord iterations on their tangents extrapolated with the same weights: the
+tangent's error is then of the order of the cube of the speed step, and one or two chord steps
+reach 1e-8 where the neighbour's own tangent took three to six.
 """
 
 from __future__ import annotations
@@ -50,6 +59,7 @@ from bladecli.model.derivatives import (
 )
 from bladecli.model.nonlinear import NonlinearBlade, body_loads, linearize
 from bladecli.results import SteadyResult
+from bladecli.solvers.eigen import _LU
 from bladecli.units import rad_s_to_rpm
 
 RTOL = 1e-11
@@ -60,8 +70,8 @@ FANPLOT_TOL = 1e-8
 """Steady-state tolerance of a fan plot: the state (and so K) to 1e-8 relative moves the
 frequencies by ~1e-8, below the ~1e-7 of a fan plot's unpolished eigenpairs."""
 REUSE_RTOL = 1e-9
-"""After a step below this fraction of the state, the exact tangent of that step is the tangent
-of the solution (for the modes): its error is of the order of the step, 1e-9 relative."""
+"""An exact tangent taken at a state within this fraction of the solution is the tangent of the
+solution (for the modes): its error is of the order of the difference, 1e-9 relative."""
 STEP_ATOL = 1e-3
 """Reference size of a nearly zero state for `STEP_RTOL`: this times the blade length, or rad."""
 MAX_ITERATIONS = 30
@@ -73,14 +83,17 @@ MAX_TRIALS = 60
 The shipped decks and the pyBModes reference blades need one; without this bound a blade
 whose steps keep failing and succeeding (a mass of 1e8 kg/m) crawls up in Omega^2 for hours."""
 CHORD_RATE = 0.3
-"""The factorised tangent is kept (chord iterations, one residual each) while every step cuts
-the residual by this factor or more; a slower step gets a fresh exact tangent (Newton). A
-tangent costs about eight residuals (measured, 24 elements), so a chord step that cuts the
-residual threefold is cheaper than a Newton step."""
+"""The factorised tangent is kept (chord iterations, one residual each) while every step is
+this fraction or less of the one before; a longer step is replaced by a Newton step from a
+fresh exact tangent. A tangent and its banded factorisation cost about four residuals
+(measured, 200 elements), so a chord step that shortens threefold is cheaper than a Newton
+step."""
 CHORD_SPEED = 0.1
-"""A neighbouring state's tangent starts chord iterations only if Omega^2 changes by less than
-this fraction (measured on decks/coned-hingeless.yaml: at larger steps, near rest in a fan plot,
-the chord iterations took up to 11 steps)."""
+"""A neighbouring state's tangent (or the extrapolation of several) starts chord iterations only
+if Omega^2 changes by less than this fraction (measured on decks/coned-hingeless.yaml: at
+larger steps, near rest in a fan plot, the chord iterations took up to 11 steps, and on the
+extrapolated tangents a first chord step was 0.4 of the state, at 40 RPM, where the
+extrapolated state itself was within 4e-3)."""
 MAX_ROTATION_STEP = 0.5
 """Largest rotation increment of one Newton step, rad; a larger one is taken as divergence."""
 
@@ -120,14 +133,36 @@ def _load_scale(blade: NonlinearBlade, q: np.ndarray, omega2: float) -> float:
     return float(np.linalg.norm(omega2 * cf[blade.free])) or 1.0
 
 
-def _settled(step: np.ndarray, q: np.ndarray, rot: np.ndarray, length: float,
-             rtol: float) -> bool:
-    """Whether a Newton step changed the state by no more than rtol of itself (of `STEP_ATOL`
-    times the blade length, or rad, for a state that is nearly zero)."""
+def _change(step: np.ndarray, q: np.ndarray, rot: np.ndarray, length: float) -> float:
+    """Size of a change of the state relative to the state: the largest of the displacements'
+    over the largest displacement (at least `STEP_ATOL` times the blade length) and the
+    rotations' over the largest rotation (at least `STEP_ATOL` rad)."""
     u, du = np.abs(q[~rot]), np.abs(step[~rot])
     t, dt = np.abs(q[rot]), np.abs(step[rot])
-    return bool(du.max(initial=0.0) <= rtol * max(u.max(initial=0.0), STEP_ATOL * length)
-                and dt.max(initial=0.0) <= rtol * max(t.max(initial=0.0), STEP_ATOL))
+    return max(du.max(initial=0.0) / max(u.max(initial=0.0), STEP_ATOL * length),
+               dt.max(initial=0.0) / max(t.max(initial=0.0), STEP_ATOL))
+
+
+def _factorise(blade: NonlinearBlade, J: sp.csr_matrix) -> _LU | spla.SuperLU | None:
+    """LU of the free part of a tangent (`NonlinearBlade.jacobian`), None when singular.
+
+    A tangent on the blade's own layout is factorised banded (`bladecli.solvers.eigen._LU`:
+    the DOFs run node by node, kl = ku = 17, no ordering and no fill beyond the band, 4x
+    faster than SuperLU at 200 elements); any other sparse matrix by SuperLU.
+    """
+    lay = blade.tangent_layout
+    if lay.holds(J):
+        if not np.all(np.isfinite(J.data)):
+            return None
+        try:
+            return _LU(lay.pattern, J.data[lay.free])
+        except SolverError:
+            return None
+    free = blade.free
+    try:
+        return spla.splu(J[free][:, free].tocsc())
+    except RuntimeError:
+        return None
 
 
 def _newton(blade: NonlinearBlade, q: np.ndarray, omega2: float,
@@ -141,54 +176,66 @@ def _newton(blade: NonlinearBlade, q: np.ndarray, omega2: float,
     rot.reshape(-1, NDOF)[:, 3:] = True
     length = blade.spec.length
     lu = None
-    previous = np.inf
-    settled = near = False
-    fresh, fresh_at = None, -2
+    previous = previous_size = np.inf
+    settled = False
+    fresh, fresh_q = None, q
+
+    def exact_tangent() -> object:
+        nonlocal fresh, fresh_q
+        fresh, fresh_q = blade.jacobian(q, omega2), q.copy()
+        lu = _factorise(blade, fresh)
+        if lu is None:
+            raise _NoConvergenceError(res / scale, it, "the tangent is singular (the blade "
+                                      "buckles or has a mechanism)")
+        return lu
+
     for it in range(MAX_ITERATIONS + 1):
         r = blade.residual(q, omega2)
         res = float(np.linalg.norm(r[free]))
         if not np.isfinite(res):
             raise _NoConvergenceError(res / scale, it, "the residual is not finite")
         if res <= rtol * scale or settled:
-            # after a step below `REUSE_RTOL` of the state, the exact tangent it was taken with
-            # is the tangent at the solution to that accuracy
-            J = fresh if near and fresh_at == it - 1 else blade.jacobian(q, omega2)
+            # an exact tangent taken within `REUSE_RTOL` of the solution is its tangent to
+            # that accuracy
+            near = fresh is not None and _change(q - fresh_q, q, rot, length) <= reuse_rtol
+            J = fresh if near else blade.jacobian(q, omega2)
             return q, it, res / scale, J
         if it == MAX_ITERATIONS:
             break
+        newton = False
         if it == 0 and tangent is not None:
             # a neighbouring state's tangent: chord iterations from an extrapolated guess
-            try:
-                lu = spla.splu(tangent[free][:, free].tocsc())
-            except RuntimeError as exc:
-                raise _NoConvergenceError(res / scale, it, "the tangent is singular") from exc
-        elif it == 0 or res > CHORD_RATE * previous:
-            if it == 0:
-                # predictor: the tangent with the section loads that balance the new load in
-                # the current geometry (their geometric stiffness: the tension stiffening the
-                # unloaded blade does not have yet)
-                preload = blade.equilibrium_loads(q, omega2) - blade.section_loads(q)
-                J = blade.jacobian(q, omega2, preload)
-            else:
-                J = blade.jacobian(q, omega2)
-                fresh, fresh_at = J, it
-            try:
-                lu = spla.splu(J[free][:, free].tocsc())
-            except RuntimeError as exc:
+            lu = _factorise(blade, tangent)
+            if lu is None:
+                raise _NoConvergenceError(res / scale, it, "the tangent is singular")
+        elif it == 0:
+            # predictor: the tangent with the section loads that balance the new load in the
+            # current geometry (their geometric stiffness: the tension stiffening the unloaded
+            # blade does not have yet)
+            preload = blade.equilibrium_loads(q, omega2) - blade.section_loads(q)
+            lu = _factorise(blade, blade.jacobian(q, omega2, preload))
+            if lu is None:
                 raise _NoConvergenceError(res / scale, it, "the tangent is singular (the blade "
-                                          "buckles or has a mechanism)") from exc
-        previous = res
-        dq = lu.solve(-r[free])
-        if not np.all(np.isfinite(dq)):
-            raise _NoConvergenceError(res / scale, it, "the Newton step is not finite")
+                                          "buckles or has a mechanism)")
+        elif res > previous:
+            # the residual grew: a fresh tangent before any chord step
+            lu, newton = exact_tangent(), True
         step = np.zeros_like(q)
-        step[free] = dq
+        step[free] = lu.solve(-r[free])
+        size = _change(step, q + step, rot, length)
+        if it > 0 and not newton and not size <= CHORD_RATE * previous_size:
+            # the chord iterations converge too slowly (or not): a Newton step instead
+            lu = exact_tangent()
+            step[free] = lu.solve(-r[free])
+            size = _change(step, q + step, rot, length)
+        if not np.all(np.isfinite(step)):
+            raise _NoConvergenceError(res / scale, it, "the Newton step is not finite")
         if np.max(np.abs(step[rot]), initial=0.0) > MAX_ROTATION_STEP:
             raise _NoConvergenceError(res / scale, it, f"a Newton step would turn a section by "
                                       f"more than {MAX_ROTATION_STEP:g} rad")
+        previous, previous_size = res, size
         q += step
-        settled = _settled(step, q, rot, length, step_rtol)
-        near = _settled(step, q, rot, length, reuse_rtol)
+        settled = size <= step_rtol
     raise _NoConvergenceError(res / scale, MAX_ITERATIONS,
                               f"{MAX_ITERATIONS} Newton iterations did not converge")
 
@@ -198,7 +245,8 @@ def _newton(blade: NonlinearBlade, q: np.ndarray, omega2: float,
 @np.errstate(over="ignore", invalid="ignore", divide="ignore")
 def solve_steady(blade: NonlinearBlade, omega_rad_s: float,
                  start: SteadyState | None = None, guess: np.ndarray | None = None,
-                 tol: float | None = None) -> SteadyState:
+                 tol: float | None = None, tangent: sp.csr_matrix | None = None
+                 ) -> SteadyState:
     """The steady deflected state at a rotor speed.
 
     Args:
@@ -213,6 +261,9 @@ def solve_steady(blade: NonlinearBlade, omega_rad_s: float,
         tol: relative residual, state change and tangent reuse accepted, in place of `RTOL`,
             `STEP_RTOL` and `REUSE_RTOL` (a fan plot, whose eigenpairs are not polished, uses
             `FANPLOT_TOL`).
+        tangent: with ``guess``, a prediction of the tangent at this speed (extrapolated from
+            neighbouring states' tangents, `SteadyTracker`) for the chord iterations, in place
+            of the start's; like the start's, used only within `CHORD_SPEED` of the start.
 
     Returns:
         The converged state.
@@ -233,10 +284,12 @@ def solve_steady(blade: NonlinearBlade, omega_rad_s: float,
         # relative change of Omega^2 the chord iterations on it crawl, so take a new tangent
         stale = (start is not None and start.jacobian is not None
                  and abs(target - w2) <= CHORD_SPEED * max(target, w2))
+        if not stale:
+            tangent = None
+        elif tangent is None:
+            tangent = start.jacobian  # type: ignore[union-attr,assignment]
         try:
-            q_new, it, res, J = _newton(blade, guess, target,
-                                        start.jacobian if stale else None,  # type: ignore[union-attr]
-                                        tol)
+            q_new, it, res, J = _newton(blade, guess, target, tangent, tol)
             return SteadyState(float(omega_rad_s), q_new, it, res, 1, J)
         except _NoConvergenceError:
             pass
@@ -379,7 +432,7 @@ class SteadyTracker:
         """
         w = float(omega_rad_s)
         if w not in self.states:
-            start = guess = None
+            start = guess = tangent = None
             if self.states:
                 order = sorted(self.states, key=lambda v: abs(v * v - w * w))
                 start = self.states[order[0]]
@@ -390,13 +443,25 @@ class SteadyTracker:
                 if behind:
                     nodes = [order[0], *behind]
                     x2 = np.array([v * v for v in nodes])
-                    guess = np.zeros_like(start.q)
-                    for i, v in enumerate(nodes):
-                        others = np.delete(x2, i)
-                        weight = float(np.prod((w * w - others) / (x2[i] - others)))
-                        guess += weight * self.states[v].q
-            self.states[w] = solve_steady(self.blade, w, start, guess, self.tol)
+                    weights = [float(np.prod((w * w - np.delete(x2, i)) / (x2[i] - np.delete(
+                        x2, i)))) for i in range(len(nodes))]
+                    guess = sum(c * self.states[v].q for c, v in zip(weights, nodes,
+                                                                     strict=True))
+                    tangent = self._tangent(nodes, weights)
+            self.states[w] = solve_steady(self.blade, w, start, guess, self.tol, tangent)
         return self.states[w]
+
+    def _tangent(self, nodes: list[float], weights: list[float]) -> sp.csr_matrix | None:
+        """The tangents of solved states extrapolated with the state's Lagrange weights: the
+        chord iterations from the guess then contract by the extrapolation's error, the cube
+        of the speed step, rather than by the step itself. None unless every state's tangent
+        is on the blade's layout."""
+        lay = self.blade.tangent_layout
+        tangents = [self.states[v].jacobian for v in nodes]
+        if not all(isinstance(J, sp.csr_matrix) and lay.holds(J) for J in tangents):
+            return None
+        data = sum(c * J.data for c, J in zip(weights, tangents, strict=True))  # type: ignore[union-attr]
+        return sp.csr_matrix((data, lay.indices, lay.indptr), shape=tangents[0].shape)  # type: ignore[union-attr]
 
     def model(self, omega_rad_s: float) -> BladeModel:
         """The linear model about the steady state at a speed (built once per speed)."""

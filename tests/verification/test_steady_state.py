@@ -598,6 +598,46 @@ def test_jacobian_against_central_differences(predictor: bool) -> None:
     assert worst <= 1.0
 
 
+@pytest.mark.parametrize("predictor", [False, True])
+def test_analytic_tangents_equal_the_complex_step(predictor: bool) -> None:
+    """`element_tangent` and `body_tangent` (the variations of eq. N1-N4 written out) against
+    complex-step derivatives of `element_loads` and `body_loads`, which are exact to round-off
+    with no truncation (h = 1e-30). Two independent derivatives of the same loads: they agree
+    to a few eps times the largest entry (tolerance 1e3 eps: the entries are sums of ~10
+    products of numbers up to the largest entry); a wrong sign or a missing term of the
+    variation (a geometric-stiffness, arm or curvature term) is at least 1e-3 of it.
+    """
+    from bladecli.model.geometry import rotation_matrix, tangent_operator
+    from bladecli.model.nonlinear import body_loads, body_tangent
+
+    blade = _random_blade()
+    q = _random_state(blade)
+    omega2 = 30.0**2
+    preload = None
+    if predictor:
+        preload = blade.equilibrium_loads(q, omega2) - blade.section_loads(q)
+    x, theta, R = blade.configuration(q[None])
+    conn = blade.mesh.connectivity
+    xe, te = x[0][conn], theta[0][conn]
+    h = 1e-30
+    steps = np.eye(18).reshape(18, 1, 3, 6) * (1j * h)
+    loads = blade.element_loads(xe[None] + steps[..., :3], te[None] + steps[..., 3:], preload)
+    reference = np.moveaxis(loads.imag / h, 0, -1).reshape(-1, 18, 18)
+    Ke, he = blade.element_tangent(xe, te, preload)
+    assert np.abs(Ke - reference).max() <= 1e3 * EPS * np.abs(reference).max()
+    assert np.abs(he - blade.element_loads(xe[None], te[None], preload)[0]).max() <= (
+        1e3 * EPS * np.abs(he).max())
+
+    b = blade.bodies
+    node_steps = np.eye(6)[:, None, :] * (1j * h)
+    Rc = rotation_matrix(theta[0][None] + node_steps[..., 3:]) @ blade.node_frames
+    bl = body_loads(b.m, b.s, b.J, x[0][None] + node_steps[..., :3], Rc)
+    reference = np.moveaxis(bl.imag / h, 0, -1)
+    Kn = body_tangent(b.m, b.s, b.J, x[0], R[0], tangent_operator(theta[0]))
+    assert np.abs(b.s).max() > 0.0  # the random blade has cg offsets: the S terms count
+    assert np.abs(Kn - reference).max() <= 1e3 * EPS * np.abs(reference).max()
+
+
 def test_predictor_loads_balance_the_centrifugal_load() -> None:
     """`equilibrium_loads` are statically determinate: with them in place of the elastic
     section loads every node but the root is in equilibrium, at any configuration.
