@@ -32,6 +32,21 @@ def test_tailor_json_contract_and_files(tmp_path: Path) -> None:
     assert head.startswith("K,K_over_GJ,delta_m,delta_EIy,delta_Jx,delta_GJ,delta_m_rel")
 
 
+def test_tailoring_a_deck_with_coriolis_and_a_damper_says_what_it_keeps(tmp_path: Path) -> None:
+    """The path keeps normal-mode frequencies: a deck with Coriolis forces and a lag damper
+    gets a warning in tailor.json (and on stderr with --json), none on the plain deck."""
+    damped = DECK.replace("paper-table1.yaml", "paper-table1-lag-damper.yaml")
+    for deck, expected in ((damped, True), (DECK, False)):
+        res = runner.invoke(app, ["tailor", deck, "--kmax", "0.1GJ", "--steps", "3", "--json",
+                                  "--no-plot", "--out", str(tmp_path / Path(deck).stem)])
+        assert res.exit_code == 0, res.output
+        doc = json.loads(res.stdout)
+        said = [w for w in doc["warnings"] if "complex modes" in w]
+        assert bool(said) is expected, doc["warnings"]
+        if expected:
+            assert "Coriolis forces and damping" in said[0]
+
+
 def test_incomplete_path_exit_1_and_written(tmp_path: Path) -> None:
     res = runner.invoke(app, ["tailor", DECK, "--kmax", "0.7GJ", "--free", "m", "--keep", "2F",
                               "--steps", "6", "--no-plot", "--out", str(tmp_path)])
