@@ -45,6 +45,7 @@ from bladecli.limits import (
     speed_problem,
 )
 from bladecli.model.assembly import NDOF, BladeModel, Pattern
+from bladecli.model.spec import BladeSpec
 from bladecli.results import KIND_LETTER, KINDS, EnergyFractions, Mode, ModesResult
 from bladecli.units import per_rev, rad_s_to_hz, rad_s_to_rpm
 
@@ -740,7 +741,10 @@ def solve(
     clustered[:-1] |= np.abs(np.diff(lam)) <= CLUSTER_RTOL * np.maximum(np.abs(lam[:-1]), floor)
     clustered[1:] |= clustered[:-1] & (np.abs(np.diff(lam)) <= CLUSTER_RTOL * np.maximum(
         np.abs(lam[1:]), floor))
-    zero = np.abs(lam) <= floor
+    # only a root with a released DOF and no spring on it has rigid modes: a cantilever's
+    # lowest modes are never snapped to 0 (|sigma| grows with the mesh as EA / (m h^2): on
+    # stiff-EA decks, e.g. pyBModes' NREL 5MW, at 1000 elements the floor exceeded 1F's omega^2)
+    zero = (np.abs(lam) <= floor) & _may_have_rigid_modes(model.spec)
     if refine:
         todo = np.flatnonzero(~zero)
         groups = _groups(lam[todo], clustered[todo])
@@ -761,6 +765,12 @@ def solve(
         Yr = _scale_left(Yr, Xr, M)
     lam[zero] = 0.0
     return EigenSolution(omega2=lam, vectors=Xr, solver=solver, max_imag=max_imag, left=Yr)
+
+
+def _may_have_rigid_modes(spec: BladeSpec) -> bool:
+    """Whether some root DOF is free with no spring on it (a hinge: K may be singular)."""
+    return any(not fixed and k == 0.0
+               for fixed, k in zip(spec.root_fixed, spec.root_springs, strict=True))
 
 
 def _orient(shape: np.ndarray, kind: str) -> np.ndarray:

@@ -51,3 +51,21 @@ def test_constant_twist_of_90_degrees_swaps_flap_and_lag() -> None:
     # Jx = 1e-8 makes this the worst-conditioned case of the suite: agreement to ~1e-8
     np.testing.assert_allclose(a.frequencies_hz, b.frequencies_hz, rtol=1e-7)
     assert [m.kind for m in a.modes] == [m.kind for m in b.modes]
+
+
+def test_a_cantilever_never_reports_a_rigid_mode_on_fine_meshes() -> None:
+    """The 0 Hz floor scales with the shift, which grows with the mesh as EA / (m h^2): on
+    pyBModes' NREL 5MW deck (EA = 1e6 EI) it passed 1F's and 1L's omega^2 near 1000 elements,
+    and both were reported as 0 Hz. A cantilever has no rigid mode: at 1000 elements 1F and 1L
+    must stay within 1e-3 of their 200-element values (the mesh changes them by ~1e-5 and the
+    round-off of this stiff deck, measured, by up to 4e-5; the bug's error was 100%)."""
+    from pathlib import Path
+
+    from bladecli.deck.convert import to_spec
+    from bladecli.deck.load import load_deck
+
+    deck = load_deck(Path(__file__).resolve().parents[2] / "decks" / "reference"
+                     / "nrel5mw-bmodes.yaml")
+    coarse, fine = (modes(assemble(to_spec(deck, elements=n)), count=2) for n in (200, 1000))
+    assert [m.label for m in fine.modes] == ["1F", "1L"]
+    np.testing.assert_allclose(fine.frequencies_hz, coarse.frequencies_hz, rtol=1e-3)
