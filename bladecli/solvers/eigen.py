@@ -528,8 +528,8 @@ def _realify(X: np.ndarray) -> np.ndarray:
     """Rotate each complex eigenvector so that its largest entry is real, then drop Im.
 
     Column by column: a complex array times a scalar and times a broadcast row take different
-    numpy loops, which round differently, and the Newton polish of a badly conditioned blade
-    amplifies such last-bit differences of its start (see `_refine`)."""
+    numpy loops, which round differently in the last bit (measured), and the same deck must
+    give the same numbers as before."""
     out = np.empty(X.shape)
     for j in range(X.shape[1]):
         x = X[:, j]
