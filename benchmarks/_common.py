@@ -39,18 +39,19 @@ def median_time(fn: Callable[[], object], repeat: int, *, warmup: int = 1) -> fl
     return statistics.median(times)
 
 
-def interleaved(fns: dict[str, Callable[[], object]], repeat: int) -> dict[str, float]:
-    """Median wall time of each callable, s, the callables alternating run by run (one untimed
-    call each first): on a shared machine a load that comes and goes then hits all alike."""
-    for fn in fns.values():
-        fn()
-    times: dict[str, list[float]] = {k: [] for k in fns}
+def interleaved_times(calls: dict[str, Callable[[], object]], repeat: int
+                      ) -> dict[str, list[float]]:
+    """Sorted wall times of every call, s: one untimed call each, then the calls in turn
+    ``repeat`` times, so that a change of the machine's load hits them alike."""
+    for call in calls.values():
+        call()
+    times: dict[str, list[float]] = {name: [] for name in calls}
     for _ in range(repeat):
-        for k, fn in fns.items():
+        for name, call in calls.items():
             t0 = time.perf_counter()
-            fn()
-            times[k].append(time.perf_counter() - t0)
-    return {k: statistics.median(v) for k, v in times.items()}
+            call()
+            times[name].append(time.perf_counter() - t0)
+    return {name: sorted(t) for name, t in times.items()}
 
 
 def table(headers: Sequence[str], rows: Sequence[Sequence[object]]) -> str:

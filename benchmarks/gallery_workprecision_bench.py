@@ -46,6 +46,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import re
+import statistics
 import sys
 import tempfile
 import warnings
@@ -204,9 +205,9 @@ def blade(name: str, args: argparse.Namespace, folder: Path) -> list[tuple]:
     def p_read() -> object:
         return pybmodes_model(kind, source, rpm, npb + 1)
 
-    t = _common.interleaved({"b_file": b_file, "p_file": p_file, "b_solve": b_solve,
-                     "p_solve": p_solve, "b_tol_file": b_tol_file, "b_read": b_read,
-                     "p_read": p_read}, args.repeat)
+    calls = {"b_file": b_file, "p_file": p_file, "b_solve": b_solve, "p_solve": p_solve,
+             "b_tol_file": b_tol_file, "b_read": b_read, "p_read": p_read}
+    t = {k: statistics.median(v) for k, v in _common.interleaved_times(calls, args.repeat).items()}
     print(f"to {args.target:g} on the first six modes: bladecli {nb} uniform elements "
           f"(error {b_err[nb]:.1e}), pyBModes {npb} (error {p_err[npb]:.1e}); interleaved, "
           f"median of {args.repeat}:\n")

@@ -40,6 +40,7 @@ import argparse
 import importlib.util
 import re
 import shutil
+import statistics
 import tempfile
 import warnings
 from collections.abc import Callable
@@ -260,7 +261,7 @@ def user_table(ref: np.ndarray, repeat: int, have_pybmodes: bool, tmp: Path) -> 
                 fns[f"{pyb_name}|solve"] = lambda b=blade: pybmodes_solve(b)
                 fns["pyread|file"] = lambda p=p_path: pybmodes_read(p)
                 break
-    med = _common.interleaved(fns, repeat)
+    med = {k: statistics.median(v) for k, v in _common.interleaved_times(fns, repeat).items()}
     print(f"## what a user pays: deck file -> frequencies, and the solve alone (interleaved, "
           f"median of {repeat}; conditions: {_common.conditions()})")
     print(f"reading the deck: bladecli load_deck {1e3 * med['read|file']:.2f} ms" + (

@@ -50,7 +50,7 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: Blade
             notes=(f"the {fine.elements}-element mesh has one element between break points: "
                    "no coarser nested mesh, no error estimate",))
     coarse_model, _ = modal_model(spec, rpm, mesh=mesh)
-    n_mass = coarse_model.n_inertial
+    n_mass = int(np.count_nonzero(np.abs(coarse_model.M).sum(axis=1).A1 > 0.0))
     count = min(len(fine.modes) + COARSE_MARGIN, n_mass)
     coarse = solve_modes(coarse_model, rpm=rpm, count=count, refine=False)
     acc = error_estimates(fine, model, coarse, ratio)
