@@ -17,13 +17,14 @@ import numpy as np
 import pytest
 
 from bladecli.errors import ModelError
-from bladecli.model.assembly import assemble, assemble_reference, build_mesh
+from bladecli.model.assembly import Pattern, assemble, assemble_reference, build_mesh
 from bladecli.model.beam import (
     elastic_stiffness,
     elastic_stiffnesses,
     prestress_stiffness,
     prestress_stiffnesses,
 )
+from bladecli.model.damping import root_damper_matrix
 from bladecli.model.inertia import BodyArrays, centrifugal_block, centrifugal_blocks
 from bladecli.model.spec import LUMPINGS, PointMass, SectionTable, uniform_spec
 from tests.unit.sensitivity_helpers import rich_blade
@@ -140,3 +141,44 @@ def test_mesh_is_shared_by_both_paths() -> None:
     mesh = build_mesh(spec, 11)
     assert assemble(spec, mesh=mesh).mesh is mesh
     assert _rel(assemble(spec, mesh=mesh).K0, assemble_reference(spec, mesh=mesh).K0) < 1e-12
+
+
+@pytest.mark.parametrize("root_fixed", [(True,) * 6, (True, True, True, False, True, False)])
+def test_pattern_from_the_layout_equals_the_search_of_the_matrices(root_fixed) -> None:
+    """`assemble` seeds `BladeModel.pattern` from its cached per-mesh layout; it must be the
+    pattern `Pattern.of` finds in the matrices, array for array (exact: no arithmetic), also
+    for a second model of the same mesh (the cached layout) and with free root DOFs."""
+    spec = dataclasses.replace(_kinked(rich_blade(elements=5)), root_fixed=root_fixed)
+    for model in (assemble(spec), assemble(spec)):
+        seeded, searched = model.pattern, Pattern.of(model.K0, model.K2, model.M)
+        assert (seeded.n, seeded.kl, seeded.ku) == (searched.n, searched.kl, searched.ku)
+        for name in ("indptr", "indices", "rows", "k0", "k2", "m", "band_index"):
+            a, b = getattr(seeded, name), getattr(searched, name)
+            assert a.dtype == b.dtype, name
+            np.testing.assert_array_equal(a, b, err_msg=name)
+
+
+def test_pattern_matrices_do_not_share_the_patterns_arrays() -> None:
+    """scipy compacts a matrix's arrays in place (``eliminate_zeros``): a matrix made from the
+    pattern must not change the pattern or the values it was given."""
+    model = assemble(rich_blade(elements=4))
+    pattern = model.pattern
+    values = pattern.values(0.0)
+    kept = (values.copy(), pattern.indices.copy(), pattern.indptr.copy())
+    assert np.count_nonzero(values == 0.0) > 0  # the node blocks' zeros of K0
+    pattern.csr(values).eliminate_zeros()
+    for before, after in zip(kept, (values, pattern.indices, pattern.indptr), strict=True):
+        np.testing.assert_array_equal(before, after)
+
+
+def test_root_damper_matrix_is_the_diagonal_of_the_dampers() -> None:
+    """The directly built CSR diagonal holds the non-zero dampers of the free root DOFs."""
+    spec = dataclasses.replace(rich_blade(elements=3), root_fixed=(True, True, False, True,
+                                                                   False, True),
+                               root_dampers=(1.0, 2.0, 3.0, 0.0, 5.0, 6.0))
+    model = assemble(spec)
+    C = root_damper_matrix(spec, model.free)
+    expected = np.zeros(model.n_dof)
+    expected[:2] = (3.0, 5.0)  # the free root DOFs uz and ry, in that order
+    np.testing.assert_array_equal(C.toarray(), np.diag(expected))
+    assert C.nnz == 2
