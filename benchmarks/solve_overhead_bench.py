@@ -8,6 +8,11 @@ and off, as a fan-plot sweep) at 12, 20 and 40 elements of a gallery blade (defa
 the compiled LAPACK and ARPACK calls of the solve (``dgbtrf``, ``dgbtrs``, ARPACK's
 ``dnaupd``/``dneupd``, the dense ``eig``/``lu_factor``/``lu_solve``), by wrapping them with a
 timer; the rest is Python (numpy and scipy.sparse calls included). Median of ``--repeat`` runs.
+
+The clock is the thread's processor time (``time.thread_time``), not the wall clock: the BLAS is
+single-threaded, so it is the work of the solve, and on a shared machine it does not count the
+time the process waits for a core (the wall-clock medians of this table moved by 2 to 3 times
+between runs at load average 2 on 2 cores; the processor times by a few per cent).
 """
 
 from __future__ import annotations
@@ -29,15 +34,16 @@ from bladecli.solvers import eigen
 
 ROOT = Path(__file__).resolve().parents[1]
 COMPILED = [0.0]
+CLOCK = time.thread_time
 
 
 def _timed(fn):
     def wrapper(*args, **kwargs):
-        t0 = time.perf_counter()
+        t0 = CLOCK()
         try:
             return fn(*args, **kwargs)
         finally:
-            COMPILED[0] += time.perf_counter() - t0
+            COMPILED[0] += CLOCK() - t0
 
     return wrapper
 
@@ -71,7 +77,8 @@ def main() -> None:
     deck = deck.model_copy(update={"rotor": deck.rotor.model_copy(update={"precone": 0.0})})
     instrument()
     print(f"# Fixed per-solve cost: {deck.name}, precone 0, 6 modes at {deck.rotor.rpm:g} rpm")
-    print(f"conditions: {_common.conditions()}; median of {args.repeat} runs\n")
+    print(f"conditions: {_common.conditions()}; median of {args.repeat} runs, thread "
+          "processor time\n")
     rows = []
     for elements in (12, 20, 40):
         spec = to_spec(deck, elements=elements)
@@ -83,11 +90,11 @@ def main() -> None:
             total, compiled, asm = [], [], []
             for _ in range(args.repeat):
                 COMPILED[0] = 0.0
-                t0 = time.perf_counter()
+                t0 = CLOCK()
                 model = assemble(spec)
-                t1 = time.perf_counter()
+                t1 = CLOCK()
                 eigen.modes(model, count=6, refine=refine)
-                t2 = time.perf_counter()
+                t2 = CLOCK()
                 total.append(t2 - t0)
                 asm.append(t1 - t0)
                 compiled.append(COMPILED[0])
