@@ -64,3 +64,26 @@ def table(headers: Sequence[str], rows: Sequence[Sequence[object]]) -> str:
     body = ["| " + " | ".join(c.rjust(w) for c, w in zip(r, widths, strict=True)) + " |"
             for r in cells]
     return "\n".join([line, rule, *body])
+
+
+def with_cpu_times(calls: dict[str, Callable[[], object]]
+                   ) -> tuple[dict[str, Callable[[], object]], dict[str, list[float]]]:
+    """The calls wrapped so that each run also records the thread's processor time, s.
+
+    On a shared machine the wall clock counts the time a process waits for a core; with a
+    single-threaded BLAS the thread's processor time is the work itself (pass the wrapped calls
+    to `interleaved_times`; the untimed first call is recorded too, drop it).
+    """
+    cpu: dict[str, list[float]] = {name: [] for name in calls}
+
+    def wrap(name: str, call: Callable[[], object]) -> Callable[[], object]:
+        def run() -> object:
+            t0 = time.thread_time()
+            try:
+                return call()
+            finally:
+                cpu[name].append(time.thread_time() - t0)
+
+        return run
+
+    return {name: wrap(name, call) for name, call in calls.items()}, cpu

@@ -31,7 +31,8 @@ meshes (``n_nodes``). The error is the largest relative error of the first six f
 coarsest of its scan at and above which every scanned mesh meets the target (the convergence of
 both on uniform meshes over piecewise-linear tables is not monotone).
 
-Timed, median of ``--repeat`` runs, both tools interleaved run by run:
+Timed, median of ``--repeat`` runs, both tools interleaved run by run, by the wall clock and
+by the thread's processor time (the work, without the waits for a core on a shared machine):
 
 * from the deck file on disk to the frequencies: bladecli ``load_deck`` + ``run_modes(count=6,
   elements=n)`` (as ``blade modes --no-estimate`` in-process; the Newton polish included);
@@ -207,25 +208,28 @@ def blade(name: str, args: argparse.Namespace, folder: Path) -> list[tuple]:
 
     calls = {"b_file": b_file, "p_file": p_file, "b_solve": b_solve, "p_solve": p_solve,
              "b_tol_file": b_tol_file, "b_read": b_read, "p_read": p_read}
-    t = {k: statistics.median(v) for k, v in _common.interleaved_times(calls, args.repeat).items()}
+    wrapped, cpu_times = _common.with_cpu_times(calls)
+    wall = _common.interleaved_times(wrapped, args.repeat)
+    t = {k: statistics.median(v) for k, v in wall.items()}
+    c = {k: statistics.median(v[1:]) for k, v in cpu_times.items()}
     print(f"to {args.target:g} on the first six modes: bladecli {nb} uniform elements "
           f"(error {b_err[nb]:.1e}), pyBModes {npb} (error {p_err[npb]:.1e}); interleaved, "
           f"median of {args.repeat}:\n")
-    side = [
-        ("deck file -> frequencies", f"{1e3 * t['b_file']:.1f}", f"{1e3 * t['p_file']:.1f}",
-         f"{t['p_file'] / t['b_file']:.1f}x"),
-        ("  of which reading the file", f"{1e3 * t['b_read']:.1f}", f"{1e3 * t['p_read']:.1f}",
-         ""),
-        ("solve alone (deck / blade in memory)", f"{1e3 * t['b_solve']:.1f}",
-         f"{1e3 * t['p_solve']:.1f}", f"{t['p_solve'] / t['b_solve']:.1f}x"),
-        (f"bladecli --tol {args.target:g} from the file (error {tol_err:.1e})",
-         f"{1e3 * t['b_tol_file']:.1f}", f"{1e3 * t['p_file']:.1f}",
-         f"{t['p_file'] / t['b_tol_file']:.1f}x"),
-    ]
-    print(_common.table(("ms", "bladecli", "pyBModes", "pyBModes / bladecli"), side))
+    def line(what: str, b: str, p: str) -> tuple[str, ...]:
+        return (what, f"{1e3 * t[b]:.1f}", f"{1e3 * t[p]:.1f}", f"{t[p] / t[b]:.1f}x",
+                f"{1e3 * c[b]:.1f}", f"{1e3 * c[p]:.1f}", f"{c[p] / c[b]:.1f}x")
+
+    side = [line("deck file -> frequencies", "b_file", "p_file"),
+            line("  of which reading the file", "b_read", "p_read"),
+            line("solve alone (deck / blade in memory)", "b_solve", "p_solve"),
+            line(f"bladecli --tol {args.target:g} from the file (error {tol_err:.1e})",
+                 "b_tol_file", "p_file")]
+    print(_common.table(("ms", "bladecli", "pyBModes", "pyBModes / bladecli",
+                         "bladecli CPU", "pyBModes CPU", "CPU ratio"), side))
     print()
-    return [(deck.name, nb, npb, t["b_file"], t["p_file"], t["b_solve"], t["p_solve"],
-             t["b_tol_file"])]
+    return [(deck.name, nb, npb, *(t[k] for k in ("b_file", "p_file", "b_solve", "p_solve",
+                                                   "b_tol_file")),
+             *(c[k] for k in ("b_file", "p_file", "b_solve", "p_solve", "b_tol_file")))]
 
 
 def main() -> None:
@@ -250,13 +254,17 @@ def main() -> None:
         for name in args.blades.split(","):
             summary += blade(name.strip(), args, Path(tmp))
     print("## summary\n")
-    print(_common.table(
-        ("blade", "bladecli el.", "pyBModes el.", "file: bladecli ms", "file: pyBModes ms",
-         "file ratio", "solve: bladecli ms", "solve: pyBModes ms", "solve ratio",
-         "--tol file ms", "--tol ratio"),
-        [(name, nb, npb, f"{1e3 * bf:.1f}", f"{1e3 * pf:.1f}", f"{pf / bf:.1f}x",
-          f"{1e3 * bs:.1f}", f"{1e3 * ps:.1f}", f"{ps / bs:.1f}x", f"{1e3 * bt:.1f}",
-          f"{pf / bt:.1f}x") for name, nb, npb, bf, pf, bs, ps, bt in summary]))
+    for clock, part in (("wall clock", slice(3, 8)), ("thread processor time", slice(8, 13))):
+        print(f"{clock}:\n")
+        print(_common.table(
+            ("blade", "bladecli el.", "pyBModes el.", "file: bladecli ms", "file: pyBModes ms",
+             "file ratio", "solve: bladecli ms", "solve: pyBModes ms", "solve ratio",
+             "--tol file ms", "--tol ratio"),
+            [(row[0], row[1], row[2], f"{1e3 * bf:.1f}", f"{1e3 * pf:.1f}", f"{pf / bf:.1f}x",
+              f"{1e3 * bs:.1f}", f"{1e3 * ps:.1f}", f"{ps / bs:.1f}x", f"{1e3 * bt:.1f}",
+              f"{pf / bt:.1f}x") for row in summary
+             for bf, pf, bs, ps, bt in [row[part]]]))
+        print()
     print(f"\nconditions at the end: {_common.conditions()}")
 
 

@@ -261,20 +261,24 @@ def user_table(ref: np.ndarray, repeat: int, have_pybmodes: bool, tmp: Path) -> 
                 fns[f"{pyb_name}|solve"] = lambda b=blade: pybmodes_solve(b)
                 fns["pyread|file"] = lambda p=p_path: pybmodes_read(p)
                 break
-    med = {k: statistics.median(v) for k, v in _common.interleaved_times(fns, repeat).items()}
+    wrapped, cpu_times = _common.with_cpu_times(fns)
+    med = {k: statistics.median(v) for k, v in _common.interleaved_times(wrapped, repeat).items()}
+    cpu = {k: statistics.median(v[1:]) for k, v in cpu_times.items()}
     print(f"## what a user pays: deck file -> frequencies, and the solve alone (interleaved, "
           f"median of {repeat}; conditions: {_common.conditions()})")
     print(f"reading the deck: bladecli load_deck {1e3 * med['read|file']:.2f} ms" + (
         f", pyBModes RotatingBlade(.bmi) {1e3 * med['pyread|file']:.2f} ms" if pyb_name else ""))
-    rows = []
-    for name, err, _ in cases:
-        f, s_ = med[f"{name}|file"], med[f"{name}|solve"]
-        ratio = "" if pyb_name is None else (
-            f"{med[f'{pyb_name}|file'] / f:.2f}x", f"{med[f'{pyb_name}|solve'] / s_:.2f}x")
-        rows.append((name if name.startswith("pyBModes") else f"bladecli {name}", f"{err:.1e}",
-                     f"{1e3 * f:.2f}", f"{1e3 * s_:.2f}", *(ratio or ("", ""))))
-    print(_common.table(("way", "max err", "file ms", "solve ms", "pyBModes / it, file",
-                         "pyBModes / it, solve"), rows))
+    for clock, t in (("wall clock", med), ("thread processor time", cpu)):
+        rows = []
+        for name, err, _ in cases:
+            f, s_ = t[f"{name}|file"], t[f"{name}|solve"]
+            ratio = ("", "") if pyb_name is None else (
+                f"{t[f'{pyb_name}|file'] / f:.2f}x", f"{t[f'{pyb_name}|solve'] / s_:.2f}x")
+            rows.append((name if name.startswith("pyBModes") else f"bladecli {name}",
+                         f"{err:.1e}", f"{1e3 * f:.2f}", f"{1e3 * s_:.2f}", *ratio))
+        print(f"\n{clock}:\n")
+        print(_common.table(("way", "max err", "file ms", "solve ms", "pyBModes / it, file",
+                             "pyBModes / it, solve"), rows))
 
 
 def main() -> None:
