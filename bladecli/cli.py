@@ -872,5 +872,20 @@ _reflow_help(app, import_app, export_app)
 
 
 def main() -> None:
-    """Console-script entry point."""
+    """Console-script entry point.
+
+    Makes BLAS single-threaded unless the user set its thread variables (before numpy is
+    imported, so that OpenBLAS starts that way): bladecli's matrices are banded or small,
+    where threads buy nothing and, on a loaded machine, cost up to 25x (measured: the dense
+    eigen-solve of a 10-element blade, 0.02 s with one thread, 0.5 s with two on a 2-core
+    machine under load; docs/performance.md). Batch and sweep workers do the same
+    (`bladecli.cases.parallel.limit_blas_threads`).
+    """
+    import os
+
+    from bladecli.cases.parallel import BLAS_THREAD_VARIABLES
+
+    if "numpy" not in sys.modules:
+        for name in BLAS_THREAD_VARIABLES:
+            os.environ.setdefault(name, "1")
     app()

@@ -110,7 +110,7 @@ def _run_modes(deck: Deck, options: ModesOptions) -> ModesResult:
     from bladecli.cases.runner import run_modes
 
     return run_modes(deck, rpm=options.rpm, count=options.count, elements=options.elements,
-                     coriolis=options.coriolis)
+                     coriolis=options.coriolis, estimate=options.estimate)
 
 
 def _run_fanplot(deck: Deck, options: FanplotOptions) -> FanPlotResult:

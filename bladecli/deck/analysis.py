@@ -125,6 +125,11 @@ class ModesOptions(_Model):
     )
     plot: Flag = Field(default=True, description="Draw modes.png, true | false")
     coriolis: Flag | None = _coriolis_option()
+    estimate: Flag = Field(
+        default=True,
+        description=("Error estimate of every normal mode (one more solve, on the mesh of half "
+                     "the elements), true | false, as blade modes --no-estimate"),
+    )
 
 
 def _rpm_range_text(value: Any) -> Any:

@@ -174,3 +174,25 @@ def test_help_paragraphs_reflow() -> None:
     assert wide.exit_code == 0
     assert ("follows the smallest weighted change of the --free parameters (weights 1/p_ref^2) "
             "that keeps") in wide.output
+
+
+def test_the_console_script_runs_blas_single_threaded_unless_told_otherwise() -> None:
+    """`main()` sets the BLAS thread variables to 1 before numpy is imported (threads cost up
+    to 25x on bladecli's small dense solves on a loaded machine), and keeps a user's value."""
+    import os
+    import subprocess
+    import sys
+
+    code = ("import os, sys\n"
+            "sys.argv = ['blade', '--help']\n"
+            "import bladecli.cli as cli\n"
+            "try:\n    cli.main()\nexcept SystemExit:\n    pass\n"
+            "import numpy\n"
+            "print('THREADS', os.environ.get('OPENBLAS_NUM_THREADS'),"
+            " os.environ.get('OMP_NUM_THREADS'))\n")
+    base = {k: v for k, v in os.environ.items()
+            if k not in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")}
+    for extra, expected in (({}, "THREADS 1 1"), ({"OPENBLAS_NUM_THREADS": "3"}, "THREADS 3 1")):
+        out = subprocess.run([sys.executable, "-c", code], env={**base, **extra},
+                             capture_output=True, text=True, check=True).stdout
+        assert expected in out, out
