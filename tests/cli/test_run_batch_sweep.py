@@ -66,6 +66,19 @@ def test_run_gates_pass(tmp_path: Path) -> None:
     assert set(doc["timings_s"]) == {"cases", "checks", "total"}
 
 
+def test_run_modes_cases_carry_the_error_estimate_unless_told_not_to(tmp_path: Path) -> None:
+    deck = _write(tmp_path, "est.yaml", TABLE1 + (
+        "analysis:\n"
+        "  - {name: a, kind: modes, options: {count: 3, plot: false}}\n"
+        "  - {name: b, kind: modes, options: {count: 3, plot: false, estimate: false}}\n"))
+    res = runner.invoke(app, ["run", str(deck), "--out", str(tmp_path / "o")])
+    assert res.exit_code == 0, res.output
+    a, b = (json.loads((tmp_path / "o" / c / "modes.json").read_text()) for c in "ab")
+    assert all(isinstance(m["error_estimate"], float) for m in a["modes"])
+    assert (a["accuracy"]["elements"], a["accuracy"]["coarse_elements"]) == (6, 3)
+    assert all(m.get("error_estimate") is None for m in b["modes"])
+
+
 def test_run_gate_fails_exit_1(tmp_path: Path) -> None:
     deck = _write(tmp_path, "fail.yaml", TABLE1 + FAILING)
     out = tmp_path / "out"
