@@ -27,10 +27,12 @@ Newton with the exact tangent, except that the factorised tangent is kept (chord
 for as long as each step is at most `CHORD_RATE` of the one before and the residual does not
 grow (a chord iteration costs one residual and one banded back-substitution, a tangent about
 four residuals and a factorisation). The step, not the residual, measures the contraction: on
-a blade whose EA is orders above its bending stiffness the residual is dominated by axial
-round-off long before the state has converged (measured on decks/coned-hingeless.yaml: the
-residual fell fourfold over two chord steps that did not shorten). A step that would turn any
-node by more than `MAX_ROTATION_STEP` halves the speed step.
+a blade whose EA is orders above its bending stiffness the residual is dominated by its axial
+part, which the chord steps cut while the state barely converges (measured on
+decks/coned-hingeless.yaml at 200 elements: the residual fell from 31 to 2.4 N over two chord
+steps whose length fell only from 7.6e-4 to 2.6e-4 of the state, and the Newton step after
+them was 1.9e-3). A step that would turn any node by more than `MAX_ROTATION_STEP` halves the
+speed step.
 
 A fan plot (`SteadyTracker`) starts each speed from the states already solved, extrapolated in
 Omega^2, and chord iterations on their tangents extrapolated with the same weights: the
