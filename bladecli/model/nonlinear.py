@@ -446,7 +446,7 @@ class NonlinearBlade:
         * the volumes' loads of eq. N3, whose arms ``p_k - x_i`` vary by ``dp_k - dx_i``.
 
         Equal to the complex-step derivative of `element_loads` to round-off (tests), at a
-        fifth of its cost.
+        third to a fifth of its cost (measured at 200 elements: 4 to 5.5 ms against 17 to 26).
 
         Args:
             xe, te: (n_elements, 3, 3) real positions and rotation vectors of the three nodes.
