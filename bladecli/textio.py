@@ -19,12 +19,22 @@ the line and column and the problem, when
 
 Anchors, aliases and merge keys (``<<: *row``) stay allowed within those bounds.
 
-YAML is parsed by libyaml's event parser when PyYAML has it (seven times faster than the pure
-Python scanner, measured on a 1 MB file) and composed in Python, where the bounds are checked.
+YAML is read by libyaml when PyYAML has it. A document of at most `C_COMPOSE_MAX_CHARS`
+characters is composed by libyaml too (PyYAML's ``CParser``, the composer of ``CSafeLoader``),
+when libyaml is 0.2.6 or newer (it stops at 1000 levels of nesting, so its recursive composer
+cannot exhaust the stack), and the bounds are then checked on the composed node graph, which
+shares the nodes of an alias instead of copying them (a node per character at most, so no more
+memory than the bounded Python composer may take). A document outside the bounds is composed
+again by the Python composer, which stops at the first violation and names its line and
+column. Longer documents, libyaml 0.2.5 and older, and loaders that change how nodes are
+composed use libyaml's event parser with the Python composer, where the bounds are checked
+while the document is read. Without libyaml, PyYAML's pure Python scanner and parser are used.
+docs/performance.md "Deck reading" has the times.
 """
 
 from __future__ import annotations
 
+import operator
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -34,16 +44,25 @@ import yaml
 from yaml.composer import Composer
 from yaml.constructor import SafeConstructor
 from yaml.events import AliasEvent
-from yaml.nodes import MappingNode, Node, SequenceNode
+from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 from yaml.resolver import Resolver
 
 from bladecli.errors import DeckError
 from bladecli.limits import MAX_FILE_BYTES, MAX_NESTING, MAX_YAML_NODES, memory
 
 try:
+    from yaml._yaml import get_version as _libyaml_version
     from yaml.cyaml import CParser as _EventParser
 except ImportError:  # pragma: no cover - PyYAML built without libyaml
     _EventParser = None
+
+C_COMPOSE = _EventParser is not None and _libyaml_version() >= (0, 2, 6)
+"""Whether libyaml composes documents (see the module docstring); a switch for the tests."""
+
+C_COMPOSE_MAX_CHARS = MAX_YAML_NODES
+"""Longest document composed by libyaml, characters: a node takes at least one character
+(``{a,b}`` holds five nodes), so libyaml builds no more than `MAX_YAML_NODES` nodes before the
+bounds are checked."""
 
 UTF8_BOM = b"\xef\xbb\xbf"
 
@@ -352,10 +371,105 @@ class _BoundedComposer(Composer):
         return node
 
 
+class _BoundExceededError(Exception):
+    """A composed node graph breaks a bound of this module."""
+
+
+def within_bounds(root: Node) -> bool:
+    """Whether a composed node graph keeps the bounds of this module.
+
+    The graph shares the node of an anchor among its aliases; the bounds are those of the tree
+    the aliases expand to: at most `MAX_YAML_NODES` nodes and `MAX_NESTING` levels. A recursive
+    alias (a cycle) is infinitely deep, so the depth bound finds it too. The size and height of
+    every list and mapping are computed once, so an alias bomb costs its number of distinct
+    nodes, not its expanded size.
+
+    Args:
+        root: the document node, as composed (before construction).
+
+    Returns:
+        True when the document is within all bounds.
+    """
+    extents: dict[int, tuple[int, int]] = {}
+
+    def extent(node: Node, depth: int) -> tuple[int, int]:
+        """(nodes, levels) of the expanded subtree of ``node`` at nesting ``depth``."""
+        if depth > MAX_NESTING:
+            raise _BoundExceededError
+        known = extents.get(id(node))
+        if known is None:
+            value = node.value
+            mapping = node.__class__ is MappingNode
+            children = [n for pair in value for n in pair] if mapping else value
+            size = 1
+            height = 2 if children else 1  # a scalar is a level too, as in the Python composer
+            for child in children:
+                if child.__class__ is ScalarNode:  # inline: most nodes are scalars
+                    size += 1
+                else:
+                    child_size, child_height = extent(child, depth + 1)
+                    size += child_size
+                    height = max(height, child_height + 1)
+            if size > MAX_YAML_NODES:
+                raise _BoundExceededError
+            known = extents[id(node)] = (size, height)
+        if depth - 1 + known[1] > MAX_NESTING:
+            raise _BoundExceededError
+        return known
+
+    if root.__class__ is ScalarNode:
+        return True
+
+    try:
+        return extent(root, 1)[0] <= MAX_YAML_NODES
+    except _BoundExceededError:
+        return False
+
+
+class _FastResolver(Resolver):
+    """PyYAML's resolver, the same tags in the same order, at less cost per scalar.
+
+    The composer asks for the tag of every untagged scalar; PyYAML joins two lists of implicit
+    resolvers on each call. Here they are joined once per loader, the tag of each distinct plain
+    scalar is kept (a deck repeats its dozen keys on every row), and, without path resolvers,
+    the two hooks the composer calls on every node (``descend_resolver(parent, index)`` and
+    ``ascend_resolver()``, which then do nothing) are C functions that do nothing either. Each
+    of these saves about a tenth of the time libyaml takes to compose a deck.
+    """
+
+    def __init__(self) -> None:
+        super().__init__()
+        table = self.yaml_implicit_resolvers
+        wildcard = table.get(None, [])
+        self._implicit = {first: [*rules, *wildcard] for first, rules in table.items()}
+        self._wildcard = wildcard
+        self._tags: dict[str, str] = {}
+        if not self.yaml_path_resolvers:
+            self.descend_resolver = operator.is_  # type: ignore[method-assign,assignment]
+            self.ascend_resolver = tuple  # type: ignore[method-assign,assignment]
+
+    def resolve(self, kind: type[Node], value: Any, implicit: Any) -> str:
+        """The tag of a node, as :meth:`yaml.resolver.BaseResolver.resolve` gives it."""
+        if kind is not ScalarNode or not implicit[0] or self.yaml_path_resolvers:
+            return super().resolve(kind, value, implicit)
+        tag = self._tags.get(value)
+        if tag is None:
+            for tag, regexp in self._implicit.get(value[:1], self._wildcard):  # noqa: B007
+                if regexp.match(value):
+                    break
+            else:
+                tag = self.DEFAULT_SCALAR_TAG
+            self._tags[value] = tag
+        return tag
+
+
 if _EventParser is not None:
 
-    class BoundedLoader(_BoundedComposer, _EventParser, SafeConstructor, Resolver):  # type: ignore[misc,valid-type]
-        """A safe YAML loader (libyaml events, Python composer) with the bounds of this module.
+    class BoundedLoader(_BoundedComposer, _EventParser, SafeConstructor, _FastResolver):  # type: ignore[misc,valid-type]
+        """A safe YAML loader (libyaml) with the bounds of this module.
+
+        Composed by libyaml when `C_COMPOSE` allows and the subclass keeps the composer's
+        :meth:`compose_node`, otherwise from libyaml's events in Python (module docstring).
 
         Args:
             stream: the checked text.
@@ -367,7 +481,30 @@ if _EventParser is not None:
             _EventParser.__init__(self, stream)
             _BoundedComposer.__init__(self, path, what)
             SafeConstructor.__init__(self)
-            Resolver.__init__(self)
+            _FastResolver.__init__(self)
+            self.source_text = stream
+
+        def get_single_node(self) -> Node | None:
+            """The document's node, composed and checked against the bounds.
+
+            Raises:
+                DeckError: the document breaks a bound (the message names its line).
+                yaml.YAMLError: the document is not YAML, or more than one document.
+            """
+            if not (
+                C_COMPOSE
+                and len(self.source_text) <= C_COMPOSE_MAX_CHARS
+                and type(self).compose_node is _BoundedComposer.compose_node
+            ):
+                return Composer.get_single_node(self)
+            node = _EventParser.get_single_node(self)
+            if node is None or within_bounds(node):
+                return node
+            again = type(self)(self.source_text, self.source_path, self.source_what)
+            try:  # stops at the first violation with its line and column
+                return Composer.get_single_node(again)
+            finally:
+                again.dispose()
 
 else:  # pragma: no cover - PyYAML built without libyaml
     from yaml.parser import Parser
@@ -375,7 +512,7 @@ else:  # pragma: no cover - PyYAML built without libyaml
     from yaml.scanner import Scanner
 
     class BoundedLoader(  # type: ignore[no-redef]
-        _BoundedComposer, Reader, Scanner, Parser, SafeConstructor, Resolver
+        _BoundedComposer, Reader, Scanner, Parser, SafeConstructor, _FastResolver
     ):
         """A safe YAML loader (pure Python) with the bounds of this module."""
 
@@ -385,4 +522,4 @@ else:  # pragma: no cover - PyYAML built without libyaml
             Parser.__init__(self)
             _BoundedComposer.__init__(self, path, what)
             SafeConstructor.__init__(self)
-            Resolver.__init__(self)
+            _FastResolver.__init__(self)

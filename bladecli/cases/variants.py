@@ -45,7 +45,7 @@ import numpy as np
 from pydantic import ValidationError
 
 from bladecli import limits
-from bladecli.deck.schema import Deck
+from bladecli.deck.schema import COUPLING_NAMES, Deck
 from bladecli.errors import UsageError
 from bladecli.model.spec import STIFFNESS_NAMES
 
@@ -64,8 +64,7 @@ def _too_many(what: str, count: float) -> UsageError:
         f"{limits.memory(count * limits.BYTES_PER_VARIANT)} of memory)."
     )
 
-_COUPLINGS = tuple(f"D{i}{j}" for i in range(1, 7) for j in range(i + 1, 7))
-SECTION_PROPERTIES: tuple[str, ...] = ("m", "Jx", "Jy", "Jz", *STIFFNESS_NAMES, *_COUPLINGS)
+SECTION_PROPERTIES: tuple[str, ...] = ("m", "Jx", "Jy", "Jz", *STIFFNESS_NAMES, *COUPLING_NAMES)
 """Section properties a sweep can vary (every row at once)."""
 
 

@@ -24,6 +24,7 @@ import hashlib
 import os
 import re
 import tomllib
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -55,6 +56,12 @@ MAX_LISTED_ERRORS = 20
 
 _MERGE_TAG = "tag:yaml.org,2002:merge"
 _FLOAT_TAG = "tag:yaml.org,2002:float"
+_INT_TAG = "tag:yaml.org,2002:int"
+_STR_TAG = "tag:yaml.org,2002:str"
+_BOOL_TAG = "tag:yaml.org,2002:bool"
+_NULL_TAG = "tag:yaml.org,2002:null"
+_MAP_TAG = "tag:yaml.org,2002:map"
+_SEQ_TAG = "tag:yaml.org,2002:seq"
 _FLOAT_WITH_EXPONENT = re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$")
 
 
@@ -87,8 +94,95 @@ class _DeckLoader(BoundedLoader):
                 seen[key] = key_node.start_mark
         return super().construct_mapping(node, deep=deep)
 
+    def construct_yaml_bool(self, node: ScalarNode) -> bool:  # type: ignore[override]
+        """A boolean; ``!!bool maybe`` is a YAML error (PyYAML raises a bare KeyError)."""
+        value = self.bool_values.get(self.construct_scalar(node).lower())
+        if value is None:
+            raise yaml.constructor.ConstructorError(
+                None,
+                None,
+                f"`{node.value}` is not a boolean (true or false, yes or no, on or off)",
+                node.start_mark,
+            )
+        return value
+
+    def construct_plain(self, node: Node) -> Any:
+        """The data of a document of plain mappings, lists and scalars, as
+        :meth:`construct_document` builds it, several times faster.
+
+        Args:
+            node: the document node, within the bounds of :mod:`bladecli.textio`.
+
+        Returns:
+            dicts, lists, str, int, float, bool and None; an alias gives the same object.
+
+        Raises:
+            _NotPlainError: the document holds a merge key, a key that is a list or a mapping, or a
+                tag other than str, int, float, bool, null, seq and map (then use
+                :meth:`construct_document`).
+            _DuplicateKeyError: a key repeats in a mapping.
+            ValueError: an explicitly tagged scalar that is not of its type (``!!int 1.5``).
+        """
+        built: dict[int, Any] = {}
+        scalar = self._plain_scalar
+
+        def build(node: Node) -> Any:
+            known = built.get(id(node))
+            if known is not None:
+                return known
+            tag = node.tag
+            if tag == _MAP_TAG and node.__class__ is MappingNode:
+                data: dict[Any, Any] = {}
+                for key_node, value_node in node.value:
+                    if key_node.__class__ is not ScalarNode or key_node.tag == _MERGE_TAG:
+                        raise _NotPlainError
+                    key = scalar(key_node)
+                    if key in data:
+                        first = next(k for k, _ in node.value if scalar(k) == key)
+                        raise _DuplicateKeyError(key, first.start_mark, key_node.start_mark)
+                    is_scalar = value_node.__class__ is ScalarNode
+                    data[key] = scalar(value_node) if is_scalar else build(value_node)
+            elif tag == _SEQ_TAG and node.__class__ is SequenceNode:
+                data = [
+                    scalar(item) if item.__class__ is ScalarNode else build(item)
+                    for item in node.value
+                ]
+            else:
+                raise _NotPlainError
+            built[id(node)] = data
+            return data
+
+        return scalar(node) if node.__class__ is ScalarNode else build(node)
+
+    def _plain_scalar(self, node: ScalarNode) -> Any:  # noqa: PLR0911
+        """The value of a str, float, int, bool or null scalar (SafeConstructor's values:
+        Python's float() and int() read the plain decimal spellings the same way)."""
+        tag, value = node.tag, node.value
+        if tag == _STR_TAG:
+            return value
+        if tag == _FLOAT_TAG:
+            try:
+                return float(value)
+            except ValueError:  # .inf, .nan, 1:30.5, 1__0.5
+                return self.construct_yaml_float(node)
+        if tag == _INT_TAG:
+            try:
+                return int(value)
+            except ValueError:  # 0x1f, 017 (octal), 1:30, 1__0
+                return self.construct_yaml_int(node)
+        if tag == _BOOL_TAG:
+            return self.construct_yaml_bool(node)  # type: ignore[arg-type]
+        if tag == _NULL_TAG:
+            return None
+        raise _NotPlainError
+
+
+class _NotPlainError(Exception):
+    """A document that :meth:`_DeckLoader.construct_plain` leaves to the full constructor."""
+
 
 _DeckLoader.add_implicit_resolver(_FLOAT_TAG, _FLOAT_WITH_EXPONENT, list("-+0123456789."))
+_DeckLoader.add_constructor(_BOOL_TAG, _DeckLoader.construct_yaml_bool)
 
 
 def load_deck(path: str | os.PathLike[str]) -> Deck:
@@ -106,8 +200,9 @@ def load_deck(path: str | os.PathLike[str]) -> Deck:
             file, the field, the line where known, and what is allowed.
     """
     deck_path = Path(path)
-    data, lines = _parse(deck_path, _read_text(deck_path))
+    data, lines_of = _parse(deck_path, _read_text(deck_path))
     if not isinstance(data, dict):
+        lines = lines_of()
         raise DeckError(
             f"Invalid deck `{deck_path}`: the top level must be a mapping of deck fields "
             f"(name, rotor, sections, ...), got {_type_name(data)}"
@@ -117,7 +212,7 @@ def load_deck(path: str | os.PathLike[str]) -> Deck:
     try:
         return Deck.model_validate(data)
     except ValidationError as exc:
-        raise DeckError(_validation_message(deck_path, exc.errors(), lines)) from None
+        raise DeckError(_validation_message(deck_path, exc.errors(), lines_of())) from None
     except RecursionError:
         raise DeckError(
             f"Invalid deck `{deck_path}`: the data is nested too deeply (a recursive YAML "
@@ -151,8 +246,9 @@ def _read_text(path: Path) -> str:
     return read_text(path, "deck", hint=_HINT).text
 
 
-def _parse(path: Path, text: str) -> tuple[Any, dict[Loc, int]]:
-    """Parse YAML or TOML text into plain data and a map from key paths to line numbers."""
+def _parse(path: Path, text: str) -> tuple[Any, Callable[[], dict[Loc, int]]]:
+    """Parse YAML or TOML text into plain data and a function giving the map from key paths to
+    line numbers (called only for a message: most decks never need it)."""
     if path.suffix.lower() == ".toml":
         try:
             data = tomllib.loads(text)
@@ -168,7 +264,7 @@ def _parse(path: Path, text: str) -> tuple[Any, dict[Loc, int]]:
         problem = nesting_problem(data)
         if problem is not None:
             raise DeckError(f"Cannot read deck `{path}`: {problem}.")
-        return data, {}
+        return data, dict
     loader = _DeckLoader(text, path, "deck")
     try:
         node = loader.get_single_node()
@@ -177,10 +273,14 @@ def _parse(path: Path, text: str) -> tuple[Any, dict[Loc, int]]:
                 f"Invalid deck `{path}`: the file is empty; a deck is a mapping with at least "
                 "name, rotor and sections."
             )
-        # Before construction: constructing merges `<<` keys into the node tree in place.
-        lines: dict[Loc, int] = {(): node.start_mark.line + 1}
-        _collect_lines(node, (), lines, set())
-        data = loader.construct_document(node)
+        try:
+            data = loader.construct_plain(node)
+        except _NotPlainError:
+            # Before construction: constructing merges `<<` keys into the node tree in place.
+            lines = _lines(node)
+            data = loader.construct_document(node)
+            return data, lambda: lines
+        return data, lambda: _lines(node)  # construct_plain leaves the nodes as they are
     except _DuplicateKeyError as exc:
         raise DeckError(
             f"Invalid deck `{path}`: duplicate key `{exc.key}` at line {exc.line} (already given "
@@ -192,7 +292,13 @@ def _parse(path: Path, text: str) -> tuple[Any, dict[Loc, int]]:
         raise DeckError(f"Cannot parse deck `{path}`: broken YAML: {exc}.") from None
     finally:
         loader.dispose()
-    return data, lines
+
+
+def _lines(node: Node) -> dict[Loc, int]:
+    """The 1-based line of every key and list item of a document, and of the document (``()``)."""
+    lines: dict[Loc, int] = {(): node.start_mark.line + 1}
+    _collect_lines(node, (), lines, set())
+    return lines
 
 
 def _yaml_problem(exc: yaml.MarkedYAMLError) -> str:

@@ -80,6 +80,20 @@ _STRAIN_NAMES: tuple[str, ...] = (
 )
 
 
+COUPLING_NAMES: tuple[str, ...] = tuple(
+    f"D{i}{j}" for i in range(1, 7) for j in range(i + 1, 7)
+)
+"""The 15 off-diagonal stiffness fields, row by row of the upper triangle."""
+
+_MATRIX_NAMES: tuple[tuple[str, ...], ...] = tuple(
+    tuple(
+        STIFFNESS_NAMES[i - 1] if i == j else f"D{min(i, j)}{max(i, j)}" for j in range(1, 7)
+    )
+    for i in range(1, 7)
+)
+"""The field of every entry of the symmetric 6x6 section stiffness."""
+
+
 def coupling_unit(i: int, j: int) -> str:
     """Unit of the stiffness coupling ``Dij`` (1-based indices).
 
@@ -476,12 +490,7 @@ class Section(_DeckModel):
         Returns:
             (6, 6) array; N, N m or N m^2 depending on the entry (see :func:`coupling_unit`).
         """
-        matrix = np.diag([getattr(self, name) for name in STIFFNESS_NAMES]).astype(float)
-        for i in range(1, 7):
-            for j in range(i + 1, 7):
-                value = getattr(self, f"D{i}{j}")
-                matrix[i - 1, j - 1] = matrix[j - 1, i - 1] = value
-        return matrix
+        return np.array([[getattr(self, name) for name in row] for row in _MATRIX_NAMES], float)
 
     @model_validator(mode="after")
     def _inertia_about_cg(self) -> Section:
@@ -510,7 +519,11 @@ class Section(_DeckModel):
 
     @model_validator(mode="after")
     def _positive_definite(self) -> Section:
-        """Require the 6x6 stiffness to be positive definite (Cholesky of the scaled matrix)."""
+        """Require the 6x6 stiffness to be positive definite (leading minors of the scaled
+        matrix). Without couplings it is: the diagonal is > 0 (the field constraints), and the
+        scaled matrix is the identity (most decks; the check then costs nothing)."""
+        if not any(getattr(self, name) for name in COUPLING_NAMES):
+            return self
         problem = definiteness_problem(self.stiffness_matrix())
         if problem is not None:
             raise PydanticCustomError(
