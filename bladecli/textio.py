@@ -487,6 +487,9 @@ if _EventParser is not None:
         def get_single_node(self) -> Node | None:
             """The document's node, composed and checked against the bounds.
 
+            A document that libyaml refuses, or outside the bounds, is composed again by the
+            Python composer for the message (a broken document costs twice).
+
             Raises:
                 DeckError: the document breaks a bound (the message names its line).
                 yaml.YAMLError: the document is not YAML, or more than one document.
@@ -497,11 +500,15 @@ if _EventParser is not None:
                 and type(self).compose_node is _BoundedComposer.compose_node
             ):
                 return Composer.get_single_node(self)
-            node = _EventParser.get_single_node(self)
-            if node is None or within_bounds(node):
-                return node
+            try:
+                node = _EventParser.get_single_node(self)
+            except yaml.YAMLError:
+                node = None  # the Python composer's message names the alias or anchor
+            else:
+                if node is None or within_bounds(node):
+                    return node
             again = type(self)(self.source_text, self.source_path, self.source_what)
-            try:  # stops at the first violation with its line and column
+            try:  # stops at the first violation, naming its line and column
                 return Composer.get_single_node(again)
             finally:
                 again.dispose()

@@ -155,8 +155,9 @@ class _DeckLoader(BoundedLoader):
         return scalar(node) if node.__class__ is ScalarNode else build(node)
 
     def _plain_scalar(self, node: ScalarNode) -> Any:  # noqa: PLR0911
-        """The value of a str, float, int, bool or null scalar (SafeConstructor's values:
-        Python's float() and int() read the plain decimal spellings the same way)."""
+        """The value of a str, float, int, bool or null scalar, SafeConstructor's: Python's
+        float() and int() read the decimal spellings the same way (int() reads 017 as 17, so a
+        leading zero is left to SafeConstructor)."""
         tag, value = node.tag, node.value
         if tag == _STR_TAG:
             return value
@@ -166,10 +167,12 @@ class _DeckLoader(BoundedLoader):
             except ValueError:  # .inf, .nan, 1:30.5, 1__0.5
                 return self.construct_yaml_float(node)
         if tag == _INT_TAG:
-            try:
-                return int(value)
-            except ValueError:  # 0x1f, 017 (octal), 1:30, 1__0
-                return self.construct_yaml_int(node)
+            if value.lstrip("+-")[:1] != "0":  # not 0x1f, 0b101 nor 017 (octal in YAML 1.1)
+                try:
+                    return int(value)
+                except ValueError:  # 1:30, 1__0
+                    pass
+            return self.construct_yaml_int(node)
         if tag == _BOOL_TAG:
             return self.construct_yaml_bool(node)  # type: ignore[arg-type]
         if tag == _NULL_TAG:

@@ -7,9 +7,17 @@ from pathlib import Path
 
 import pytest
 
+from bladecli import textio
 from bladecli.deck import load_deck
 from bladecli.errors import DeckError
 from tests.unit.deck_helpers import ROW, VALID_TOML, VALID_YAML, edit, rows_deck, write
+
+
+@pytest.fixture(autouse=True, params=["libyaml composer", "python composer"])
+def _composer(request: pytest.FixtureRequest, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Every test runs with both composers of bladecli/textio.py (tests/unit/test_yaml_paths.py
+    compares them, and the pure Python reader, on more texts)."""
+    monkeypatch.setattr(textio, "C_COMPOSE", request.param == "libyaml composer")
 
 
 def _error(path: Path) -> str:
