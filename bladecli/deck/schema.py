@@ -562,6 +562,16 @@ def definiteness_problem(matrix: np.ndarray, *, tolerance: float = 1e-10) -> str
         return _NOT_FINITE
     scale = 1.0 / np.sqrt(np.diag(matrix))
     scaled = matrix * scale[:, None] * scale[None, :]
+    # fast acceptance: the leading minors are the running products of the squared Cholesky
+    # pivots; with twice the tolerance they exceed it also as the determinants below compute
+    # them (the two differ by round-off, ~n eps cond, far below a factor 2); otherwise the
+    # determinants decide and name the minor
+    try:
+        pivots = np.diagonal(np.linalg.cholesky(scaled))
+    except np.linalg.LinAlgError:
+        pivots = None
+    if pivots is not None and np.all(np.cumprod(pivots * pivots) > 2.0 * tolerance):
+        return None
     for k in range(1, 7):
         minor = float(np.linalg.det(scaled[:k, :k]))
         if minor <= tolerance:
