@@ -39,6 +39,21 @@ def median_time(fn: Callable[[], object], repeat: int, *, warmup: int = 1) -> fl
     return statistics.median(times)
 
 
+def interleaved_times(calls: dict[str, Callable[[], object]], repeat: int
+                      ) -> dict[str, list[float]]:
+    """Sorted wall times of every call, s: one untimed call each, then the calls in turn
+    ``repeat`` times, so that a change of the machine's load hits them alike."""
+    for call in calls.values():
+        call()
+    times: dict[str, list[float]] = {name: [] for name in calls}
+    for _ in range(repeat):
+        for name, call in calls.items():
+            t0 = time.perf_counter()
+            call()
+            times[name].append(time.perf_counter() - t0)
+    return {name: sorted(t) for name, t in times.items()}
+
+
 def table(headers: Sequence[str], rows: Sequence[Sequence[object]]) -> str:
     """A Markdown table (right-aligned numbers)."""
     cells = [[str(c) for c in row] for row in rows]

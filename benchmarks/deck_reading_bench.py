@@ -31,7 +31,6 @@ import os
 import statistics
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import _common
@@ -89,18 +88,10 @@ def timings(decks: list[str], repeat: int, readers: list[str]) -> dict[str, dict
 
     out: dict[str, dict[str, list]] = {name: {} for name in readers}
     for deck in decks:
-        path = ROOT / deck
-        calls = {name: reader(name, path) for name in readers}
-        times: dict[str, list[float]] = {name: [] for name in readers}
-        for call in calls.values():
-            call()
-        for _ in range(repeat):
-            for name, call in calls.items():
-                t0 = time.perf_counter()
-                call()
-                times[name].append(time.perf_counter() - t0)
+        times = _common.interleaved_times({name: reader(name, ROOT / deck) for name in readers},
+                                          repeat)
         for name in readers:
-            out[name][deck] = sorted(times[name])
+            out[name][deck] = times[name]
     return out
 
 

@@ -24,9 +24,16 @@ from bladecli.model.spec import BladeSpec
 from bladecli.results import ErrorEstimate, ModesResult
 from bladecli.solvers.eigen import modes as solve_modes
 from bladecli.solvers.extrapolate import COARSE_MARGIN, coarsen_mesh, error_estimates, match_modes
+from bladecli.solvers.steady import FANPLOT_TOL
 
 MAX_ELEMENTS = 1000
 """Default element limit of a refinement to a tolerance (`refine_to_tol`)."""
+
+COARSE_STEADY_TOL = FANPLOT_TOL
+"""Steady-state tolerance on the half mesh, whose eigenpairs are unpolished (~1e-7), as a fan
+plot's: 1 or 2 Newton iterations fewer (of 6 to 10; 10 to 20% of the half mesh's model). The
+estimates of the coned decks move by at most 1.4e-4 of themselves (measured, decks/ at 20 and
+40 elements), far inside the 1/3 to 3x the estimate is trusted to."""
 
 SAFETY = 1.15
 """The refined element count is this times the second-order prediction n sqrt(e / tol): the
@@ -49,7 +56,7 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: Blade
             extrapolated_hz=np.full(n, np.nan), mac=np.zeros(n), coarse_hz=np.full(n, np.nan),
             notes=(f"the {fine.elements}-element mesh has one element between break points: "
                    "no coarser nested mesh, no error estimate",))
-    coarse_model, _ = modal_model(spec, rpm, mesh=mesh)
+    coarse_model, _ = modal_model(spec, rpm, mesh=mesh, steady_tol=COARSE_STEADY_TOL)
     n_mass = int(np.count_nonzero(np.abs(coarse_model.M).sum(axis=1).A1 > 0.0))
     count = min(len(fine.modes) + COARSE_MARGIN, n_mass)
     coarse = solve_modes(coarse_model, rpm=rpm, count=count, refine=False)

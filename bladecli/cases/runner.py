@@ -97,8 +97,8 @@ def summarize(deck: Deck) -> DeckSummary:
                        float(model.body_arrays.m.sum()), "linear")
 
 
-def modal_model(spec: BladeSpec, rpm: float | None = None, *, mesh: Mesh | None = None
-                ) -> tuple[BladeModel, SteadyResult]:
+def modal_model(spec: BladeSpec, rpm: float | None = None, *, mesh: Mesh | None = None,
+                steady_tol: float | None = None) -> tuple[BladeModel, SteadyResult]:
     """The linear model of a blade at a speed and the state it is linearised about.
 
     A blade that needs its steady state (`BladeSpec.needs_steady_solve`) is solved for it
@@ -109,16 +109,20 @@ def modal_model(spec: BladeSpec, rpm: float | None = None, *, mesh: Mesh | None 
         spec: the blade.
         rpm: rotor speed, rev/min; default the nominal speed.
         mesh: build the model on this mesh instead of the spec's (`build_mesh`).
+        steady_tol: tolerance of the steady state (`bladecli.solvers.steady.solve_steady`);
+            None: its default, for polished eigenpairs.
 
     Raises:
         ModelError: see `require_linear`. SolverError: the steady state did not converge.
     """
-    qm, steady_result = quadratic_model(spec, rpm, gyroscopic=False, mesh=mesh)
+    qm, steady_result = quadratic_model(spec, rpm, gyroscopic=False, mesh=mesh,
+                                        steady_tol=steady_tol)
     return qm.model, steady_result
 
 
 def quadratic_model(spec: BladeSpec, rpm: float | None = None, *, gyroscopic: bool = True,
-                    mesh: Mesh | None = None) -> tuple[QuadraticModel, SteadyResult]:
+                    mesh: Mesh | None = None, steady_tol: float | None = None
+                    ) -> tuple[QuadraticModel, SteadyResult]:
     """`modal_model` with the gyroscopic and damping matrices of the blade (issue 15).
 
     Args:
@@ -126,6 +130,7 @@ def quadratic_model(spec: BladeSpec, rpm: float | None = None, *, gyroscopic: bo
         rpm: rotor speed, rev/min; default the nominal speed.
         gyroscopic: build G and C; False leaves them empty (the normal-mode model).
         mesh: build the model on this mesh instead of the spec's (`build_mesh`).
+        steady_tol: see `modal_model`.
 
     Raises:
         ModelError: see `require_linear`. SolverError: the steady state did not converge.
@@ -143,7 +148,7 @@ def quadratic_model(spec: BladeSpec, rpm: float | None = None, *, gyroscopic: bo
         from bladecli.model.nonlinear import NonlinearBlade
 
         blade = NonlinearBlade.of(plain, mesh=mesh)
-        state = steady.solve_steady(blade, omega)
+        state = steady.solve_steady(blade, omega, tol=steady_tol)
         model = steady.modal_model(blade, state)
         return (steady_quadratic(blade, state.q, model),
                 steady.steady_result(blade, state))

@@ -37,6 +37,7 @@ from bladecli.errors import SolverError
 from bladecli.model.assembly import BladeModel, Mesh, assemble, breakpoints
 from bladecli.model.spec import BladeSpec
 from bladecli.results import ErrorEstimate, ExtrapolatedModes, Mode, ModesResult
+from bladecli.solvers.assignment import max_score_assignment
 from bladecli.solvers.eigen import modes
 from bladecli.units import per_rev, rad_s_to_hz
 
@@ -191,9 +192,13 @@ def _mac_matrix(fine: ModesResult, coarse: ModesResult, length: float) -> np.nda
     """(fine modes, coarse modes) MAC of the shapes at the coarse nodes (rotations times the
     blade length, so that both motions count)."""
     scale = np.array([1.0, 1.0, 1.0, length, length, length])
-    A = np.stack([np.stack([np.interp(coarse.span, fine.span, m.shape[:, k]) for k in range(6)],
-                           axis=1).ravel() * np.tile(scale, coarse.span.size)
-                  for m in fine.modes])
+    # np.interp of every mode and component at once (its formula: the same numbers)
+    xp, x = fine.span, np.clip(coarse.span, fine.span[0], fine.span[-1])
+    j = np.clip(np.searchsorted(xp, x, side="right") - 1, 0, xp.size - 2)
+    t = ((x - xp[j]) / (xp[j + 1] - xp[j]))[None, :, None]
+    S = np.stack([m.shape for m in fine.modes])  # (fine modes, fine nodes, 6)
+    A = ((S[:, j + 1] - S[:, j]) * t + S[:, j]) * scale
+    A = A.reshape(len(fine.modes), -1)
     B = np.stack([(m.shape * scale).ravel() for m in coarse.modes])
     num = (A @ B.T) ** 2
     den = np.outer(np.sum(A * A, axis=1), np.sum(B * B, axis=1))
@@ -219,11 +224,13 @@ def match_modes(fine: ModesResult, coarse: ModesResult, length: float
         (fine modes,) index of the partner in ``coarse.modes`` (-1: none with MAC >= `MAC_MIN`)
         and (fine modes,) the MAC with it.
     """
-    from scipy.optimize import linear_sum_assignment
-
     mac = _mac_matrix(fine, coarse, length)
     same = np.array([[f.label == c.label for c in coarse.modes] for f in fine.modes], float)
-    rows, cols = linear_sum_assignment(-(mac + 0.1 * same))
+    score = mac + 0.1 * same
+    if score.shape[0] <= score.shape[1]:
+        rows, cols = np.arange(score.shape[0]), max_score_assignment(score)
+    else:  # fewer coarse modes: each gets a fine one
+        rows, cols = max_score_assignment(score.T), np.arange(score.shape[1])
     partner = np.full(len(fine.modes), -1)
     partner[rows] = cols
     best = np.zeros(len(fine.modes))

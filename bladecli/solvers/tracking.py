@@ -8,7 +8,7 @@ Glossary:
              (with conjugates, x^H, for complex shapes)
 
 Between two neighbouring points the tracked modes at p_a are paired with the modes at p_b by the
-assignment that maximises the sum of MAC values (Hungarian method, ``linear_sum_assignment``), not
+assignment that maximises the sum of MAC values (Hungarian method, `max_score_assignment`), not
 by a greedy pick: two modes whose shapes are both close to one mode of the other point are then
 never sent to the same partner. A pairing is *clear* when every tracked mode has a MAC of at least
 ``mac_clear`` with its partner; otherwise the step is bisected (a new point is solved half-way)
@@ -37,7 +37,8 @@ from typing import Generic, TypeVar
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.optimize import linear_sum_assignment
+
+from bladecli.solvers.assignment import max_score_assignment
 
 S = TypeVar("S")
 
@@ -119,9 +120,7 @@ def assign(mac: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         raise ValueError(
             f"cannot pair {mac.shape[0]} tracked modes with only {mac.shape[1]} candidates"
         )
-    rows, cols = linear_sum_assignment(mac, maximize=True)
-    partner = np.empty(mac.shape[0], dtype=int)
-    partner[rows] = cols
+    partner = max_score_assignment(mac)
     return partner, mac[np.arange(mac.shape[0]), partner]
 
 
