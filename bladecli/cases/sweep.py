@@ -146,6 +146,11 @@ def solve_variant(task: _Task) -> VariantResult:
     except BladeError as exc:
         return VariantResult(task.index, task.values, "failed", str(exc),
                              time.perf_counter() - t0, (), (), (), (), task.key)
+    acc = result.accuracy
+    if acc is not None and acc.met is False:  # --tol / mesh.tol not met within the limit
+        unmet = next((note for note in acc.notes if note.startswith("--tol")), "--tol not met")
+        return VariantResult(task.index, task.values, "failed", unmet,
+                             time.perf_counter() - t0, (), (), (), (), task.key)
     return VariantResult(
         task.index, task.values, "ok", None, time.perf_counter() - t0,
         tuple(m.label for m in result.modes), tuple(m.kind for m in result.modes),

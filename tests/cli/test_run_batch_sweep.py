@@ -210,6 +210,23 @@ def test_sweep_failed_variant_is_recorded(tmp_path: Path) -> None:
     assert rows[1]["1F_hz"] != ""
 
 
+@pytest.mark.parametrize(("tol", "status"), [("1e-12", "failed"), ("0.5", "ok")])
+def test_sweep_variant_missing_the_tolerance_fails(tmp_path: Path, tol: str, status: str) -> None:
+    """--tol 1e-12 cannot be met within 12 elements (the estimates of 4 elements per interval
+    are ~1e-3): both variants fail with what was reached, and the exit code is 1; 0.5 is met at
+    once."""
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["sweep", str(ISAKSON), "--vary", "twist=0,90", "--count", "4",
+                              "--tol", tol, "--max-elements", "12", "--jobs", "1",
+                              "--out", str(out), "--no-plot"])
+    assert res.exit_code == (1 if status == "failed" else 0), res.output
+    rows = _rows(out / "sweep.csv")
+    assert [r["status"] for r in rows] == [status, status]
+    if status == "failed":
+        assert all(r["error"].startswith("--tol 1e-12 not met within 12 elements: reached")
+                   and r.get("1F_hz", "") == "" for r in rows)
+
+
 @pytest.mark.parametrize("args", [
     ["--vary", "m=1,-1"],
     ["--vary", "twist=0:90"],
