@@ -39,19 +39,26 @@ def median_time(fn: Callable[[], object], repeat: int, *, warmup: int = 1) -> fl
     return statistics.median(times)
 
 
-def interleaved_times(calls: dict[str, Callable[[], object]], repeat: int
-                      ) -> dict[str, list[float]]:
+def interleaved_times(calls: dict[str, Callable[[], object]], repeat: int, *,
+                      cpu: bool = False) -> dict[str, list[float]]:
     """Sorted wall times of every call, s: one untimed call each, then the calls in turn
-    ``repeat`` times, so that a change of the machine's load hits them alike."""
+    ``repeat`` times, so that a change of the machine's load hits them alike. With ``cpu``,
+    also the processor time of this process, under ``"<name> cpu"`` (on a machine with more
+    runnable processes than cores the wall time includes the waits, the processor time not)."""
     for call in calls.values():
         call()
     times: dict[str, list[float]] = {name: [] for name in calls}
+    cpu_times: dict[str, list[float]] = {f"{name} cpu": [] for name in calls}
     for _ in range(repeat):
         for name, call in calls.items():
-            t0 = time.perf_counter()
+            c0, t0 = time.process_time(), time.perf_counter()
             call()
             times[name].append(time.perf_counter() - t0)
-    return {name: sorted(t) for name, t in times.items()}
+            cpu_times[f"{name} cpu"].append(time.process_time() - c0)
+    out = {name: sorted(t) for name, t in times.items()}
+    if cpu:
+        out.update({name: sorted(t) for name, t in cpu_times.items()})
+    return out
 
 
 def table(headers: Sequence[str], rows: Sequence[Sequence[object]]) -> str:

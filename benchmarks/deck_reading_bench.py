@@ -5,7 +5,8 @@ Run: ``python benchmarks/deck_reading_bench.py [--repeat N] [--against SRC]``
 Timed: ``load_deck`` (read, decode and check the file, parse the YAML, validate the schema) of
 the shipped decks, in this process, median and minimum of ``--repeat`` calls after one untimed
 call, the readers interleaved call by call so that a change of the machine's load hits them
-alike:
+alike; the wall time and, in a second table, the processor time of the process (which leaves
+out the waits of a machine with more runnable processes than cores):
 
 * ``libyaml``: the default, libyaml composes and the bounds are checked on the node graph;
 * ``events``: libyaml's events composed in Python (bladecli's reader before issue 16, and its
@@ -86,12 +87,12 @@ def timings(decks: list[str], repeat: int, readers: list[str]) -> dict[str, dict
 
         return run
 
-    out: dict[str, dict[str, list]] = {name: {} for name in readers}
+    out: dict[str, dict[str, list]] = {}
     for deck in decks:
         times = _common.interleaved_times({name: reader(name, ROOT / deck) for name in readers},
-                                          repeat)
-        for name in readers:
-            out[name][deck] = times[name]
+                                          repeat, cpu=True)
+        for name, t in times.items():
+            out.setdefault(name, {})[deck] = t
     return out
 
 
@@ -102,7 +103,7 @@ def child(decks: list[str], repeat: int, src: Path, pure: bool) -> dict[str, lis
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                             check=True, cwd=src, env=env)
-    return json.loads(result.stdout)["default"]
+    return json.loads(result.stdout)
 
 
 def main() -> None:
@@ -114,9 +115,10 @@ def main() -> None:
     decks = list(DECKS)
     print(f"deck reading, {_common.conditions()}, median (min) of {args.repeat} calls, ms\n")
     results = timings(decks, args.repeat, ["libyaml", "events", "CSafeLoader"])
-    results["python"] = child(decks, args.repeat, ROOT, pure=True)
-    if args.against is not None:
-        results["against"] = child(decks, args.repeat, args.against.resolve(), pure=False)
+    for name, src, pure in (("python", ROOT, True), ("against", args.against, False)):
+        if src is not None:
+            times = child(decks, args.repeat, src.resolve(), pure=pure)
+            results[name], results[f"{name} cpu"] = times["default"], times["default cpu"]
     names = ["libyaml", "events", "python", *(["against"] if args.against else []),
              "CSafeLoader"]
     rows = []
@@ -133,9 +135,16 @@ def main() -> None:
     ratios = ["events / libyaml", "python / libyaml",
               *(["against / libyaml"] if args.against else [])]
     print(_common.table(["deck", "rows", *names, *ratios], rows))
-    best = statistics.median(results["libyaml"][GOAL_DECK])
-    verdict = "met" if best < GOAL_S else "NOT met"
-    print(f"\ngoal: {GOAL_DECK} in under {GOAL_S * 1e3:.0f} ms: {best * 1e3:.2f} ms, {verdict}")
+    print("\nprocessor time of this process, median (min), ms:\n")
+    cpu_rows = [[deck, *(f"{statistics.median(results[f'{n} cpu'][deck]) * 1e3:.2f} "
+                         f"({results[f'{n} cpu'][deck][0] * 1e3:.2f})" for n in names)]
+                for deck in decks]
+    print(_common.table(["deck", *names], cpu_rows))
+    for what in ("", " cpu"):
+        best = statistics.median(results["libyaml" + what][GOAL_DECK])
+        verdict = "met" if best < GOAL_S else "NOT met"
+        print(f"\ngoal: {GOAL_DECK} in under {GOAL_S * 1e3:.0f} ms: {best * 1e3:.2f} ms "
+              f"({'processor' if what else 'wall'} time, median), {verdict}")
     print(f"after the run: {_common.conditions()}")
 
 
