@@ -254,18 +254,19 @@ def match_modes(fine: ModesResult, coarse: ModesResult, length: float
     return partner, best
 
 
-def _element_weights(fine: ModesResult, model: BladeModel, j: int) -> np.ndarray:
-    """(n_elements,) share of the discretisation error of mode j by element: its kinetic
-    energy on the element (ends halved) times h^2 (second-order error)."""
-    mode = fine.modes[j]
-    x = mode.shape.ravel()[model.free]
-    node_energy = np.zeros(model.mesh.n_nodes)
-    np.add.at(node_energy, model.free // 6, x * (model.M @ x))
+def _element_weights(fine: ModesResult, model: BladeModel) -> np.ndarray:
+    """(modes, n_elements) share of the discretisation error of every mode by element: its
+    kinetic energy on the element (ends halved) times h^2 (second-order error)."""
+    X = np.stack([mode.shape.ravel()[model.free] for mode in fine.modes], axis=1)
+    node_energy = np.zeros((model.mesh.n_nodes, X.shape[1]))
+    np.add.at(node_energy, model.free // 6, X * (model.M @ X))
     conn = model.mesh.connectivity
     e = 0.5 * node_energy[conn[:, 0]] + node_energy[conn[:, 1]] + 0.5 * node_energy[conn[:, 2]]
     h = model.mesh.x[conn[:, 2]] - model.mesh.x[conn[:, 0]]
-    w = np.abs(e) * h**2
-    return w / w.sum() if w.sum() > 0 else np.full(w.size, 1.0 / w.size)
+    w = (np.abs(e) * (h**2)[:, None]).T
+    total = w.sum(axis=1, keepdims=True)
+    uniform = np.full_like(w, 1.0 / w.shape[1])
+    return np.divide(w, total, out=uniform, where=total > 0)
 
 
 def error_estimates(fine: ModesResult, model: BladeModel, coarse: ModesResult,
@@ -293,6 +294,7 @@ def error_estimates(fine: ModesResult, model: BladeModel, coarse: ModesResult,
     f_ex = np.full(n, np.nan)
     f_c = np.array([coarse.modes[p].frequency_hz if p >= 0 else np.nan for p in partner])
     notes: list[str] = []
+    weights = _element_weights(fine, model)
     for j, mode in enumerate(fine.modes):
         if partner[j] < 0:
             notes.append(f"mode {mode.label}: no partner on the {coarse.elements}-element mesh "
@@ -301,7 +303,7 @@ def error_estimates(fine: ModesResult, model: BladeModel, coarse: ModesResult,
         if mode.omega_squared == 0.0:
             est[j], f_ex[j] = 0.0, 0.0
             continue
-        factor = float(_element_weights(fine, model, j) @ (ratio**2 - 1.0))
+        factor = float(weights[j] @ (ratio**2 - 1.0))
         if factor <= 0.0:
             notes.append(f"mode {mode.label}: the coarse mesh is the deck's; no error estimate")
             continue
