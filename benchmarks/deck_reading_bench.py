@@ -18,7 +18,9 @@ out the waits of a machine with more runnable processes than cores):
 
 Beside them ``CSafeLoader``: ``yaml.load(text, Loader=yaml.CSafeLoader)`` of the decoded text,
 PyYAML's fastest safe loader, without bladecli's checks (duplicate keys, bounds, floats such
-as ``1e5``) nor the schema validation: the floor of any reader built on PyYAML.
+as ``1e5``) nor the schema validation; the last column, bladecli's reader over it, is the
+measure that does not depend on how fast the machine is at the time (on the shared benchmark
+machine the same call took from 10 to 19 ms within an hour).
 
 Goal of issue 16: a 60-row deck (decks/reference/iea22.yaml, the IEA 22 MW BModes deck, 59
 rows) reads in under 10 ms.
@@ -131,9 +133,10 @@ def main() -> None:
         base = statistics.median(results["libyaml"][deck])
         for name in ("events", "python", *(["against"] if args.against else [])):
             cells.append(f"{statistics.median(results[name][deck]) / base:.1f}x")
+        cells.append(f"{base / statistics.median(results['CSafeLoader'][deck]):.2f}")
         rows.append(cells)
     ratios = ["events / libyaml", "python / libyaml",
-              *(["against / libyaml"] if args.against else [])]
+              *(["against / libyaml"] if args.against else []), "libyaml / CSafeLoader"]
     print(_common.table(["deck", "rows", *names, *ratios], rows))
     print("\nprocessor time of this process, median (min), ms:\n")
     cpu_rows = [[deck, *(f"{statistics.median(results[f'{n} cpu'][deck]) * 1e3:.2f} "
