@@ -22,9 +22,12 @@ import sys
 from pathlib import Path
 
 import pytest
+import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from bladecli import textio
-from bladecli.deck.load import _parse, load_deck
+from bladecli.deck.load import _DeckLoader, _parse, load_deck
 from bladecli.errors import DeckError
 from bladecli.limits import MAX_NESTING
 from tests.unit.deck_helpers import VALID_YAML, edit
@@ -290,3 +293,25 @@ def test_the_shipped_decks_read_alike(tmp_path: Path, monkeypatch: pytest.Monkey
     fast = [load_deck(path) for path in decks]
     monkeypatch.setattr(textio, "C_COMPOSE", False)
     assert [load_deck(path) for path in decks] == fast
+
+
+_NUMBERISH = st.text(alphabet="0123456789._-+eE:xobfinaINA", max_size=9)
+"""Texts that look like numbers: most spellings of YAML 1.1 ints and floats, and near misses."""
+
+_VALUES = st.recursive(
+    st.none() | st.booleans() | st.integers() | st.floats() | _NUMBERISH | st.text(max_size=5),
+    lambda inner: st.lists(inner, max_size=4) | st.dictionaries(_NUMBERISH, inner, max_size=4),
+    max_leaves=20,
+)
+
+
+@settings(max_examples=300, deadline=None, derandomize=True, database=None)
+@given(_VALUES, st.sampled_from([False, True]))
+def test_direct_construction_is_pyyamls(value: object, flow: bool) -> None:
+    """`construct_plain` gives what PyYAML's constructor gives from the same nodes, for
+    documents written by yaml.safe_dump (plain scalars wherever PyYAML can, so the deck's own
+    float rule, 1e5, meets every number-like text)."""
+    text = yaml.safe_dump(value, default_flow_style=flow)
+    node = _DeckLoader(text).get_single_node()
+    reference = _DeckLoader(text).get_single_data()
+    assert repr(_DeckLoader(text).construct_plain(node)) == repr(reference)
