@@ -62,7 +62,12 @@ _BOOL_TAG = "tag:yaml.org,2002:bool"
 _NULL_TAG = "tag:yaml.org,2002:null"
 _MAP_TAG = "tag:yaml.org,2002:map"
 _SEQ_TAG = "tag:yaml.org,2002:seq"
-_FLOAT_WITH_EXPONENT = re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$")
+_FLOAT_WITH_EXPONENT = re.compile(
+    r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9][0-9_]*)[eE][-+]?[0-9]+$"
+)
+"""``1e4``, ``13e6``, ``.5e-3``: the floats of YAML 1.2 with an exponent that YAML 1.1 leaves as
+text. A digit follows a leading point (``._e5`` stays text, PyYAML could not read it as a
+float)."""
 
 
 class _DuplicateKeyError(yaml.constructor.ConstructorError):

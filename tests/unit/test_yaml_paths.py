@@ -19,6 +19,7 @@ import json
 import math
 import subprocess
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -97,6 +98,7 @@ CORPUS: dict[str, str] = {
     "comments only": "# nothing\n",
     "a scalar": "just text\n",
     "a list": "- 1\n- 2\n",
+    "a point, an underscore, an exponent": "a: [._e5, .5e-3, 1_e5]\n",
     "numbers": (
         "a: [1e5, 1.0e+4, 13e6, -0.0, +12, 1_000, 1_0.5, 017, 0o17, 0x1f, 0b101, 1:30, "
         "190:20:30.15, .inf, -.inf, .NaN, 08, 1__0, 1.5_, 00, -0_0]\n"
@@ -255,6 +257,11 @@ def test_numbers_and_words_are_pyyaml_safe_values(
     assert numbers[7:13] == [15, "0o17", 31, 5, 90, 685230.15]
     assert numbers[13:15] == [math.inf, -math.inf] and math.isnan(numbers[15])
     assert numbers[16:] == ["08", 10, 1.5, 0, 0]
+    assert eval(libyaml_composed["a point, an underscore, an exponent"]["data"])["a"] == [
+        "._e5",  # no digit after the point: text, as PyYAML could not read it as a float
+        5e-4,
+        1e5,
+    ]
     words = eval(libyaml_composed["words"]["data"])["a"]
     assert words == [
         True,
@@ -313,5 +320,14 @@ def test_direct_construction_is_pyyamls(value: object, flow: bool) -> None:
     float rule, 1e5, meets every number-like text)."""
     text = yaml.safe_dump(value, default_flow_style=flow)
     node = _DeckLoader(text).get_single_node()
-    reference = _DeckLoader(text).get_single_data()
-    assert repr(_DeckLoader(text).construct_plain(node)) == repr(reference)
+    assert _built(lambda: _DeckLoader(text).construct_plain(node)) == _built(
+        lambda: _DeckLoader(text).get_single_data()
+    )
+
+
+def _built(build: Callable[[], object]) -> str:
+    """The repr of what ``build`` returns, or of the exception it raises."""
+    try:
+        return repr(build())
+    except (yaml.YAMLError, ValueError) as exc:
+        return f"{type(exc).__name__}: {exc}"
