@@ -37,6 +37,7 @@ from bladecli.errors import SolverError
 from bladecli.model.assembly import BladeModel, Mesh, assemble, breakpoints
 from bladecli.model.spec import BladeSpec
 from bladecli.results import ErrorEstimate, ExtrapolatedModes, Mode, ModesResult
+from bladecli.solvers.assignment import max_score_assignment
 from bladecli.solvers.eigen import modes
 from bladecli.units import per_rev, rad_s_to_hz
 
@@ -191,9 +192,13 @@ def _mac_matrix(fine: ModesResult, coarse: ModesResult, length: float) -> np.nda
     """(fine modes, coarse modes) MAC of the shapes at the coarse nodes (rotations times the
     blade length, so that both motions count)."""
     scale = np.array([1.0, 1.0, 1.0, length, length, length])
-    A = np.stack([np.stack([np.interp(coarse.span, fine.span, m.shape[:, k]) for k in range(6)],
-                           axis=1).ravel() * np.tile(scale, coarse.span.size)
-                  for m in fine.modes])
+    # np.interp of every mode and component at once (its formula: the same numbers)
+    xp, x = fine.span, np.clip(coarse.span, fine.span[0], fine.span[-1])
+    j = np.clip(np.searchsorted(xp, x, side="right") - 1, 0, xp.size - 2)
+    t = ((x - xp[j]) / (xp[j + 1] - xp[j]))[None, :, None]
+    S = np.stack([m.shape for m in fine.modes])  # (fine modes, fine nodes, 6)
+    A = ((S[:, j + 1] - S[:, j]) * t + S[:, j]) * scale
+    A = A.reshape(len(fine.modes), -1)
     B = np.stack([(m.shape * scale).ravel() for m in coarse.modes])
     num = (A @ B.T) ** 2
     den = np.outer(np.sum(A * A, axis=1), np.sum(B * B, axis=1))
@@ -219,11 +224,13 @@ def match_modes(fine: ModesResult, coarse: ModesResult, length: float
         (fine modes,) index of the partner in ``coarse.modes`` (-1: none with MAC >= `MAC_MIN`)
         and (fine modes,) the MAC with it.
     """
-    from scipy.optimize import linear_sum_assignment
-
     mac = _mac_matrix(fine, coarse, length)
     same = np.array([[f.label == c.label for c in coarse.modes] for f in fine.modes], float)
-    rows, cols = linear_sum_assignment(-(mac + 0.1 * same))
+    score = mac + 0.1 * same
+    if score.shape[0] <= score.shape[1]:
+        rows, cols = np.arange(score.shape[0]), max_score_assignment(score)
+    else:  # fewer coarse modes: each gets a fine one
+        rows, cols = max_score_assignment(score.T), np.arange(score.shape[1])
     partner = np.full(len(fine.modes), -1)
     partner[rows] = cols
     best = np.zeros(len(fine.modes))
@@ -247,18 +254,19 @@ def match_modes(fine: ModesResult, coarse: ModesResult, length: float
     return partner, best
 
 
-def _element_weights(fine: ModesResult, model: BladeModel, j: int) -> np.ndarray:
-    """(n_elements,) share of the discretisation error of mode j by element: its kinetic
-    energy on the element (ends halved) times h^2 (second-order error)."""
-    mode = fine.modes[j]
-    x = mode.shape.ravel()[model.free]
-    node_energy = np.zeros(model.mesh.n_nodes)
-    np.add.at(node_energy, model.free // 6, x * (model.M @ x))
+def _element_weights(fine: ModesResult, model: BladeModel) -> np.ndarray:
+    """(modes, n_elements) share of the discretisation error of every mode by element: its
+    kinetic energy on the element (ends halved) times h^2 (second-order error)."""
+    X = np.stack([mode.shape.ravel()[model.free] for mode in fine.modes], axis=1)
+    node_energy = np.zeros((model.mesh.n_nodes, X.shape[1]))
+    np.add.at(node_energy, model.free // 6, X * (model.M @ X))
     conn = model.mesh.connectivity
     e = 0.5 * node_energy[conn[:, 0]] + node_energy[conn[:, 1]] + 0.5 * node_energy[conn[:, 2]]
     h = model.mesh.x[conn[:, 2]] - model.mesh.x[conn[:, 0]]
-    w = np.abs(e) * h**2
-    return w / w.sum() if w.sum() > 0 else np.full(w.size, 1.0 / w.size)
+    w = (np.abs(e) * (h**2)[:, None]).T
+    total = w.sum(axis=1, keepdims=True)
+    uniform = np.full_like(w, 1.0 / w.shape[1])
+    return np.divide(w, total, out=uniform, where=total > 0)
 
 
 def error_estimates(fine: ModesResult, model: BladeModel, coarse: ModesResult,
@@ -286,6 +294,7 @@ def error_estimates(fine: ModesResult, model: BladeModel, coarse: ModesResult,
     f_ex = np.full(n, np.nan)
     f_c = np.array([coarse.modes[p].frequency_hz if p >= 0 else np.nan for p in partner])
     notes: list[str] = []
+    weights = _element_weights(fine, model)
     for j, mode in enumerate(fine.modes):
         if partner[j] < 0:
             notes.append(f"mode {mode.label}: no partner on the {coarse.elements}-element mesh "
@@ -294,7 +303,7 @@ def error_estimates(fine: ModesResult, model: BladeModel, coarse: ModesResult,
         if mode.omega_squared == 0.0:
             est[j], f_ex[j] = 0.0, 0.0
             continue
-        factor = float(_element_weights(fine, model, j) @ (ratio**2 - 1.0))
+        factor = float(weights[j] @ (ratio**2 - 1.0))
         if factor <= 0.0:
             notes.append(f"mode {mode.label}: the coarse mesh is the deck's; no error estimate")
             continue
