@@ -32,7 +32,7 @@ coarsest of its scan at and above which every scanned mesh meets the target (the
 both on uniform meshes over piecewise-linear tables is not monotone).
 
 Timed, median of ``--repeat`` runs, both tools interleaved run by run, by the wall clock and
-by the thread's processor time (the work, without the waits for a core on a shared machine):
+by the process's processor time (the work, without the waits for a core on a shared machine):
 
 * from the deck file on disk to the frequencies: bladecli ``load_deck`` + ``run_modes(count=6,
   elements=n)`` (as ``blade modes --no-estimate`` in-process; the Newton polish included);
@@ -208,10 +208,9 @@ def blade(name: str, args: argparse.Namespace, folder: Path) -> list[tuple]:
 
     calls = {"b_file": b_file, "p_file": p_file, "b_solve": b_solve, "p_solve": p_solve,
              "b_tol_file": b_tol_file, "b_read": b_read, "p_read": p_read}
-    wrapped, cpu_times = _common.with_cpu_times(calls)
-    wall = _common.interleaved_times(wrapped, args.repeat)
-    t = {k: statistics.median(v) for k, v in wall.items()}
-    c = {k: statistics.median(v[1:]) for k, v in cpu_times.items()}
+    times = _common.interleaved_times(calls, args.repeat, cpu=True)
+    t = {k: statistics.median(times[k]) for k in calls}
+    c = {k: statistics.median(times[f"{k} cpu"]) for k in calls}
     print(f"to {args.target:g} on the first six modes: bladecli {nb} uniform elements "
           f"(error {b_err[nb]:.1e}), pyBModes {npb} (error {p_err[npb]:.1e}); interleaved, "
           f"median of {args.repeat}:\n")
@@ -254,7 +253,7 @@ def main() -> None:
         for name in args.blades.split(","):
             summary += blade(name.strip(), args, Path(tmp))
     print("## summary\n")
-    for clock, part in (("wall clock", slice(3, 8)), ("thread processor time", slice(8, 13))):
+    for clock, part in (("wall clock", slice(3, 8)), ("processor time", slice(8, 13))):
         print(f"{clock}:\n")
         print(_common.table(
             ("blade", "bladecli el.", "pyBModes el.", "file: bladecli ms", "file: pyBModes ms",

@@ -261,14 +261,14 @@ def user_table(ref: np.ndarray, repeat: int, have_pybmodes: bool, tmp: Path) -> 
                 fns[f"{pyb_name}|solve"] = lambda b=blade: pybmodes_solve(b)
                 fns["pyread|file"] = lambda p=p_path: pybmodes_read(p)
                 break
-    wrapped, cpu_times = _common.with_cpu_times(fns)
-    med = {k: statistics.median(v) for k, v in _common.interleaved_times(wrapped, repeat).items()}
-    cpu = {k: statistics.median(v[1:]) for k, v in cpu_times.items()}
+    times = _common.interleaved_times(fns, repeat, cpu=True)
+    med = {k: statistics.median(times[k]) for k in fns}
+    cpu = {k: statistics.median(times[f"{k} cpu"]) for k in fns}
     print(f"## what a user pays: deck file -> frequencies, and the solve alone (interleaved, "
           f"median of {repeat}; conditions: {_common.conditions()})")
     print(f"reading the deck: bladecli load_deck {1e3 * med['read|file']:.2f} ms" + (
         f", pyBModes RotatingBlade(.bmi) {1e3 * med['pyread|file']:.2f} ms" if pyb_name else ""))
-    for clock, t in (("wall clock", med), ("thread processor time", cpu)):
+    for clock, t in (("wall clock", med), ("processor time", cpu)):
         rows = []
         for name, err, _ in cases:
             f, s_ = t[f"{name}|file"], t[f"{name}|solve"]

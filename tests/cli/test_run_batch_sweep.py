@@ -66,6 +66,19 @@ def test_run_gates_pass(tmp_path: Path) -> None:
     assert set(doc["timings_s"]) == {"cases", "checks", "total"}
 
 
+def test_run_modes_cases_carry_the_error_estimate_unless_told_not_to(tmp_path: Path) -> None:
+    deck = _write(tmp_path, "est.yaml", TABLE1 + (
+        "analysis:\n"
+        "  - {name: a, kind: modes, options: {count: 3, plot: false}}\n"
+        "  - {name: b, kind: modes, options: {count: 3, plot: false, estimate: false}}\n"))
+    res = runner.invoke(app, ["run", str(deck), "--out", str(tmp_path / "o")])
+    assert res.exit_code == 0, res.output
+    a, b = (json.loads((tmp_path / "o" / c / "modes.json").read_text()) for c in "ab")
+    assert all(isinstance(m["error_estimate"], float) for m in a["modes"])
+    assert (a["accuracy"]["elements"], a["accuracy"]["coarse_elements"]) == (6, 3)
+    assert all(m.get("error_estimate") is None for m in b["modes"])
+
+
 def test_run_gate_fails_exit_1(tmp_path: Path) -> None:
     deck = _write(tmp_path, "fail.yaml", TABLE1 + FAILING)
     out = tmp_path / "out"
@@ -208,6 +221,23 @@ def test_sweep_failed_variant_is_recorded(tmp_path: Path) -> None:
     assert [r["status"] for r in rows] == ["failed", "ok"]
     assert "DOFs with inertia" in rows[0]["error"] and rows[0]["1F_hz"] == ""
     assert rows[1]["1F_hz"] != ""
+
+
+@pytest.mark.parametrize(("tol", "status"), [("1e-12", "failed"), ("0.5", "ok")])
+def test_sweep_variant_missing_the_tolerance_fails(tmp_path: Path, tol: str, status: str) -> None:
+    """--tol 1e-12 cannot be met within 12 elements (the estimates of 4 elements per interval
+    are ~1e-3): both variants fail with what was reached, and the exit code is 1; 0.5 is met at
+    once."""
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["sweep", str(ISAKSON), "--vary", "twist=0,90", "--count", "4",
+                              "--tol", tol, "--max-elements", "12", "--jobs", "1",
+                              "--out", str(out), "--no-plot"])
+    assert res.exit_code == (1 if status == "failed" else 0), res.output
+    rows = _rows(out / "sweep.csv")
+    assert [r["status"] for r in rows] == [status, status]
+    if status == "failed":
+        assert all(r["error"].startswith("--tol 1e-12 not met within 12 elements: reached")
+                   and r.get("1F_hz", "") == "" for r in rows)
 
 
 @pytest.mark.parametrize("args", [
