@@ -636,12 +636,15 @@ class _Layout:
 
 
 _LAYOUTS: dict[tuple[bytes, bytes, int], _Layout] = {}
-_LAYOUT_CACHE_SIZE = 64
+_LAYOUT_CACHE_ENTRIES = 2_000_000
+"""Most COO entries the cached layouts hold together (10 to 15 bytes each, 30 MB at most; a
+200-element layout has 100 000, a 1000-element one 570 000); the oldest are dropped first."""
 
 
 def _layout(mesh: Mesh, free: np.ndarray) -> _Layout:
-    """The assembly layout of a mesh and its free DOFs, from a small cache (a sweep, a mesh
-    refinement and the error estimate's half mesh assemble the same meshes again)."""
+    """The assembly layout of a mesh and its free DOFs, from a small cache (tailoring steps,
+    finite-difference twins, the variants of a batch and a refinement that comes back to a mesh
+    assemble the same meshes again)."""
     conn = np.ascontiguousarray(mesh.connectivity)
     key = (conn.tobytes(), np.ascontiguousarray(free).tobytes(), mesh.n_nodes)
     layout = _LAYOUTS.get(key)
@@ -665,9 +668,12 @@ def _layout(mesh: Mesh, free: np.ndarray) -> _Layout:
         _Scatter.of(np.concatenate([er, nr, root]), np.concatenate([ec, nc, root]), nf),
         _Scatter.of(nr, nc, nf),
     )
-    if len(_LAYOUTS) >= _LAYOUT_CACHE_SIZE:
-        _LAYOUTS.pop(next(iter(_LAYOUTS)))
     _LAYOUTS[key] = layout
+    while sum(v.k.keep.size + v.m.keep.size for v in _LAYOUTS.values()) > _LAYOUT_CACHE_ENTRIES:
+        if len(_LAYOUTS) == 1:  # one mesh larger than the budget is not kept
+            _LAYOUTS.clear()
+            break
+        _LAYOUTS.pop(next(iter(_LAYOUTS)))
     return layout
 
 
