@@ -9,7 +9,9 @@ Cases, all measured in one run, single-threaded BLAS (`_common`), median of ``--
    as ``blade modes``), against `solvers.eigen.modes` on the same model. Goal (issue 15): ratio
    under 3. The unrefined solve (as a fan-plot sweep uses) is listed too.
 2. Complex fan plot: the same blade, 101 speeds 0-12 rad/s, 10 tracked modes, against the
-   normal-mode fan plot. Goal (issue 15): under 10 s.
+   normal-mode fan plot. Goal (issue 15): under 10 s. The sweep's solver is
+   `solvers.complex_sweep.ComplexSweep` (ARPACK at the first speed, continuation after, as
+   ``blade fanplot`` runs it); the per-speed ARPACK solve it replaced is timed beside it.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from bladecli.model.assembly import assemble
 from bladecli.model.quadratic import straight_quadratic
 from bladecli.model.spec import uniform_spec
 from bladecli.solvers.complex_modes import complex_modes
+from bladecli.solvers.complex_sweep import ComplexSweep
 from bladecli.solvers.eigen import modes
 from bladecli.solvers.sweep import fan_plot
 from bladecli.units import rad_s_to_rpm
@@ -57,11 +60,16 @@ def main() -> None:
     speeds = np.linspace(0.0, rpm, args.points)
     t_fn = _common.median_time(lambda: fan_plot(model, speeds, count=10), 1, warmup=0)
     t_fc = _common.median_time(
+        lambda: fan_plot(model, speeds, count=10, modes_at=ComplexSweep(lambda r: qm)),
+        1, warmup=0)
+    t_fa = _common.median_time(
         lambda: fan_plot(model, speeds, count=10,
                          modes_at=lambda r, k: complex_modes(qm, rpm=r, count=k, refine=False)),
         1, warmup=0)
     rows.append((f"fan plot, {args.points} speeds, 10 modes, {args.elements} elements",
                  f"{t_fn:.2f} s", f"{t_fc:.2f} s", f"{t_fc / t_fn:.2f}", "< 10 s"))
+    rows.append(("the same, ARPACK at every speed (before)", f"{t_fn:.2f} s", f"{t_fa:.2f} s",
+                 f"{t_fa / t_fn:.2f}", ""))
     print(_common.table(("case", "normal modes, ms", "complex modes, ms", "ratio", "goal"),
                         rows))
 

@@ -13,7 +13,7 @@ from bladecli.deck.convert import to_spec
 from bladecli.deck.schema import Deck
 from bladecli.model.assembly import BladeModel, assemble
 from bladecli.model.quadratic import QuadraticModel, steady_quadratic, straight_quadratic
-from bladecli.results import FanPlotResult, ModesResult
+from bladecli.results import FanPlotResult
 from bladecli.rpmrange import (
     MAX_POINTS,
     MIN_AUTO_POINTS,
@@ -21,7 +21,7 @@ from bladecli.rpmrange import (
     nice_step,
     parse_rpm_range,
 )
-from bladecli.solvers.complex_modes import complex_modes
+from bladecli.solvers.complex_sweep import ComplexSweep
 from bladecli.solvers.sweep import ProgressCallback, fan_plot
 from bladecli.units import rpm_to_rad_s
 
@@ -75,7 +75,7 @@ def run_fanplot(
             return fan_plot(model, rpm, count=count, max_n=max_n, progress=progress)
         qm = straight_quadratic(model)
         return fan_plot(model, rpm, count=count, max_n=max_n, progress=progress,
-                        modes_at=lambda r, k: complex_modes(qm, rpm=r, count=k, refine=False))
+                        modes_at=ComplexSweep(lambda r: qm))
     from bladecli.model.nonlinear import NonlinearBlade
     from bladecli.solvers.steady import FANPLOT_TOL, SteadyTracker
     from bladecli.solvers.sweep import label_speed
@@ -89,13 +89,13 @@ def run_fanplot(
     if not spec.complex_modes:
         return fan_plot(model, rpm, count=count, max_n=max_n, progress=progress,
                         model_at=model_at)
-    quadratic: dict[float, QuadraticModel] = {}
+    quadratic: dict[float, QuadraticModel] = {}  # a repeated sweep (larger window) reuses them
 
-    def modes_at(r: float, k: int) -> ModesResult:
+    def quadratic_at(r: float) -> QuadraticModel:
         if r not in quadratic:
             w = rpm_to_rad_s(r)
             quadratic[r] = steady_quadratic(tracker.blade, tracker.state(w).q, tracker.model(w))
-        return complex_modes(quadratic[r], rpm=r, count=k, refine=False)
+        return quadratic[r]
 
     return fan_plot(model, rpm, count=count, max_n=max_n, progress=progress, model_at=model_at,
-                    modes_at=modes_at)
+                    modes_at=ComplexSweep(quadratic_at))

@@ -98,6 +98,10 @@ is of the order of its square (1e-12), below the round-off of the extended resid
 MODAL_PAD = 6
 """Normal modes damped by ``structural_damping.modal`` beyond the modes asked for."""
 
+PAD = 6
+"""Modes solved beyond those asked (``blade modes``): the margin catches modes that cross the
+last one and repeated pairs, as the normal modes' `bladecli.solvers.eigen` margin does."""
+
 
 @dataclass(frozen=True)
 class ComplexEigenSolution:
@@ -306,14 +310,36 @@ def problem_at(qm: QuadraticModel, omega_rad_s: float, modal_count: int,
 
 def _operator(prob: _Problem, lu: _Factor | _LowRank, sigma: float
               ) -> Callable[[np.ndarray], np.ndarray]:
-    """z -> T z of the shift-inverted first-order pencil (module doc)."""
+    """z -> T z of the shift-inverted first-order pencil (module doc).
+
+    The right-hand side B a + M (b + sigma a) is one product of the n x 2n matrix [B, M]
+    (formed once per solve) with (a, b + sigma a), and a real banded factor is applied by LAPACK
+    directly: 0.40 ms per application at 200 elements where two products, the slices and the
+    dtype conversions took 0.61 ms (ARPACK makes about a hundred per speed). (Forming
+    [B + sigma M, M] instead rounds differently; at rest, where the torsion and axial modes of
+    the Wright blade coincide, ARPACK then took 243 applications instead of 128.)
+    """
     n = prob.n
-    M = prob.M
+    F = sp.hstack([prob.B, prob.M], format="csr")
+    low_rank = prob.U is not None
+    fast = isinstance(lu, _Factor) and lu.kind == "band" and not lu.complex
 
     def apply(z: np.ndarray) -> np.ndarray:
-        a, b = z[:n], z[n:]
-        y1 = -lu.solve(M @ (b + sigma * a) + prob.damping_apply(a))
-        return np.concatenate([y1, a + sigma * y1])
+        w = z.copy()
+        w[n:] += sigma * z[:n]
+        rhs = F @ w
+        if low_rank:
+            rhs = rhs + prob.U @ (prob.V.T @ z[:n])  # type: ignore[union-attr]
+        if fast:
+            y1, _ = lapack.dgbtrs(lu.lub, lu.kl, lu.ku, rhs, lu.piv,  # type: ignore[union-attr]
+                                  overwrite_b=True)
+        else:
+            y1 = lu.solve(rhs)
+        out = np.empty(2 * n)
+        np.negative(y1, out=out[:n])
+        out[n:] = z[:n]
+        out[n:] += sigma * out[:n]
+        return out
 
     return apply
 
@@ -475,6 +501,7 @@ def solve_complex(
     method: str = "auto",
     refine: bool = True,
     left: bool = False,
+    pad: int = PAD,
 ) -> ComplexEigenSolution:
     """The ``count`` complex eigenpairs of lowest |s| at a rotor speed.
 
@@ -486,6 +513,7 @@ def solve_complex(
         refine: polish every pair by Newton iteration with extended-precision residuals.
         left: also return the left eigenvectors (scaled y^H Q'(s) x = 1); needs ``refine``
             (they come from its factorisation; with ``refine=False`` one LU per pair is made).
+        pad: modes solved beyond ``count`` (see `PAD`).
 
     Returns:
         The eigenpairs, ascending |s|, x^H M x = 1.
@@ -504,7 +532,7 @@ def solve_complex(
             f"{count} modes asked but the model has only {n_mass} DOFs with inertia; "
             "use fewer modes or more elements"
         )
-    pad = min(count + 6, n_mass)
+    pad = min(count + max(int(pad), 0), n_mass)
     dense = method == "dense" or (method == "auto" and model.n_dof <= DENSE_MAX_DOF)
     eigen.check_size(count, 2 * model.n_dof, 2 * pad, dense,
                      "unknowns of the first-order form (twice the free DOFs)")
@@ -655,4 +683,3 @@ def complex_modes(
     omega = rpm * 2.0 * np.pi / 60.0
     sol = solve_complex(qm, omega, count, method=method, refine=refine)
     return modes_of(qm, sol, omega)
-
