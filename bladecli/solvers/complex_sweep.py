@@ -74,12 +74,12 @@ from bladecli.solvers.complex_modes import (
 )
 
 CONTINUATION_RTOL = 1.0e-9
-"""Largest error estimate rho_r rho_l (module doc) of a continued eigenvalue among the modes
-asked, relative to |s - sigma|. The unpolished ARPACK eigenvalues of the stiff blades carry a
-round-off of 1e-13 to 1e-8 (the lowest modes of the Wright blade with EA = 1e9: 1e-8); measured
-there, 200 elements, 0.12 rad/s steps: estimates 1e-27 to 1.0e-10, errors against the polished
-eigenvalues at most 7.8 times the estimate (where it is above 1e-12) and never above ARPACK's
-round-off of the lowest mode."""
+"""Largest error estimate (module doc: rho_r rho_l times the angle factor of the eigenvalue) of
+a continued eigenvalue among the modes asked, relative to |s - sigma|. The unpolished ARPACK
+eigenvalues of the stiff blades carry a round-off of 1e-13 to 1e-8 (the lowest modes of the
+Wright blade with EA = 1e9: 1e-8); measured there, 200 elements, 0.12 rad/s steps: estimates
+1e-27 to 1.0e-10, errors against the polished eigenvalues at most 7.8 times the estimate
+(where it is above 1e-12) and never above ARPACK's round-off of the lowest mode."""
 
 SWEEP_PAD = 10
 """Modes continued beyond those asked: a guard band, and the convergence of the top modes asked
