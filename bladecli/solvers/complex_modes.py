@@ -195,9 +195,12 @@ class _Problem:
     """K, B (sparse part), M and the low-rank modal damping U V^T at one rotor speed."""
 
     def __init__(self, pattern: Pattern, U: np.ndarray | None, V: np.ndarray | None,
-                 dense: bool) -> None:
-        """Args: pattern: K (``k0``), B (``k2``) and M (``m``) on one pattern."""
+                 dense: bool, rigid: bool = True) -> None:
+        """Args: pattern: K (``k0``), B (``k2``) and M (``m``) on one pattern; rigid: whether
+        the blade can have rigid (s = 0) modes (`bladecli.solvers.eigen.may_have_rigid_modes`:
+        a cantilever cannot, and its lowest modes are never snapped to 0)."""
         self.pattern = pattern
+        self.rigid = rigid
         self.K, self.B, self.M = (pattern.csr(v) for v in (pattern.k0, pattern.k2, pattern.m))
         self.U, self.V = U, V
         self.n = pattern.n
@@ -301,7 +304,7 @@ def problem_at(qm: QuadraticModel, omega_rad_s: float, modal_count: int,
     at_speed = dataclasses.replace(base, k0=base.k0 + w * w * base.k2, k2=w * g1 + c)
     U, V = _modal_factors(qm, omega_rad_s, modal_count)
     dense = method == "dense" or (method == "auto" and model.n_dof <= DENSE_MAX_DOF)
-    return _Problem(at_speed, U, V, dense)
+    return _Problem(at_speed, U, V, dense, eigen.may_have_rigid_modes(qm.model.spec))
 
 
 # ----------------------------------------------------------------------------------------------
@@ -389,7 +392,7 @@ def _select(prob: _Problem, sigma: float, nu: np.ndarray, X: np.ndarray, count: 
     s = sigma + 1.0 / nu[finite]
     X = X[:, finite]
     floor = np.sqrt(ZERO_RTOL) * abs(sigma)
-    zero = np.abs(s) <= floor
+    zero = (np.abs(s) <= floor) & prob.rigid
     real = ~zero & (np.abs(s.imag) <= REAL_RTOL * np.abs(s))
     s = np.where(real, s.real, s)
     keep = ~zero & (s.imag >= 0.0)

@@ -219,7 +219,7 @@ def _continue(prob: _Problem, sigma: float, prev: _Pairs, count: int, check: boo
     size = prev.s.size
     order = np.argsort(np.abs(t), kind="stable")[:size]
     t, Yr, Yl = t[order], Yr[:, order], Yl[:, order]
-    if (t.size < size or np.any(np.abs(t) <= np.sqrt(ZERO_RTOL) * abs(sigma))
+    if (t.size < size or (prob.rigid and np.any(np.abs(t) <= np.sqrt(ZERO_RTOL) * abs(sigma)))
             or np.any(-t[:count].real > HEAVY_DAMPING * np.abs(t[:count]))):
         return None
     Ur, Ul = Vr @ Yr, Vl @ Yl

@@ -789,7 +789,7 @@ def solve(
     # only a root with a released DOF and no spring on it has rigid modes: a cantilever's
     # lowest modes are never snapped to 0 (|sigma| grows with the mesh as EA / (m h^2): on
     # stiff-EA decks, e.g. pyBModes' NREL 5MW, at 1000 elements the floor exceeded 1F's omega^2)
-    zero = (np.abs(lam) <= floor) & _may_have_rigid_modes(model.spec)
+    zero = (np.abs(lam) <= floor) & may_have_rigid_modes(model.spec)
     if refine:
         todo = np.flatnonzero(~zero)
         groups = _groups(lam[todo], clustered[todo])
@@ -811,7 +811,7 @@ def solve(
     return EigenSolution(omega2=lam, vectors=Xr, solver=solver, max_imag=max_imag, left=Yr)
 
 
-def _may_have_rigid_modes(spec: BladeSpec) -> bool:
+def may_have_rigid_modes(spec: BladeSpec) -> bool:
     """Whether some root DOF is free with no spring on it (a hinge: K may be singular)."""
     return any(not fixed and k == 0.0
                for fixed, k in zip(spec.root_fixed, spec.root_springs, strict=True))

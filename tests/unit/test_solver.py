@@ -69,3 +69,21 @@ def test_a_cantilever_never_reports_a_rigid_mode_on_fine_meshes() -> None:
     coarse, fine = (modes(assemble(to_spec(deck, elements=n)), count=2) for n in (200, 1000))
     assert [m.label for m in fine.modes] == ["1F", "1L"]
     np.testing.assert_allclose(fine.frequencies_hz, coarse.frequencies_hz, rtol=1e-3)
+
+
+@pytest.mark.slow
+def test_a_cantilever_never_reports_a_rigid_complex_mode_on_fine_meshes() -> None:
+    """The complex modes had the same floor, on |s|: with Coriolis forces the NREL 5MW deck at
+    1000 elements reported 1F, 1L and 2F as 0 Hz. Tolerance as for the normal modes (Coriolis
+    moves these by ~1e-4). Slow: the complex solve of 24000 unknowns takes ~30 s."""
+    from pathlib import Path
+
+    from bladecli.cases.runner import run_modes
+    from bladecli.deck.load import load_deck
+
+    deck = load_deck(Path(__file__).resolve().parents[2] / "decks" / "reference"
+                     / "nrel5mw-bmodes.yaml")
+    coarse, fine = (run_modes(deck, count=3, elements=n, coriolis=True) for n in (200, 1000))
+    assert [m.label for m in fine.modes] == ["1F", "1L", "2F"]
+    np.testing.assert_allclose([m.frequency_hz for m in fine.modes],
+                               [m.frequency_hz for m in coarse.modes], rtol=1e-3)
