@@ -216,9 +216,11 @@ class TangentLayout:
                 and np.array_equal(A.indices, self.indices))
 
     def free_csr(self, data: np.ndarray) -> sp.csr_matrix:
-        """The free part of a matrix with these CSR values, as a sorted CSR matrix."""
+        """The free part of a matrix with these CSR values, as a sorted CSR matrix (on copies
+        of the layout's index arrays: scipy may change a matrix's arrays in place)."""
         p = self.pattern
-        A = sp.csr_matrix((data[self.free], p.indices, p.indptr), shape=(p.n, p.n))
+        A = sp.csr_matrix((data[self.free], p.indices.copy(), p.indptr.copy()),
+                          shape=(p.n, p.n))
         A.has_sorted_indices = True
         return A
 
