@@ -298,9 +298,11 @@ class NonlinearBlade:
         bodies = lumped_bodies(spec, mesh, arc)
         keep = np.ones(mesh.n_nodes * NDOF, dtype=bool)
         keep[:NDOF] = ~np.array(spec.root_fixed, dtype=bool)
+        D = evaluation_stiffnesses(spec, mesh)
+        _check_magnitudes(spec, D, bodies, X, node_frames)
         return cls(spec=spec, mesh=mesh, axis=axis, X=X, node_frames=node_frames,
-                   eval_frames=eval_frames, jac=jac, D=evaluation_stiffnesses(spec, mesh),
-                   bodies=bodies, free=np.flatnonzero(keep))
+                   eval_frames=eval_frames, jac=jac, D=D, bodies=bodies,
+                   free=np.flatnonzero(keep))
 
     @property
     def n_dof(self) -> int:
@@ -834,6 +836,26 @@ class NonlinearBlade:
         """(n_nodes, 3, 3) frames of the node bodies at the state q (hub frame, real)."""
         _, _, R = self.configuration(np.asarray(q, dtype=float)[None])
         return R[0]
+
+
+@np.errstate(over="ignore", invalid="ignore")
+def _check_magnitudes(spec: BladeSpec, D: np.ndarray, bodies: BodyArrays, X: np.ndarray,
+                      frames: np.ndarray) -> None:
+    """Raise a ModelError when the section stiffnesses, the lumped bodies, their total or the
+    centrifugal tension they carry overflow (the linear model's `assemble` reports the same
+    through its matrices; here Newton would only see a residual that is not finite)."""
+    loads = body_loads(bodies.m, bodies.s, bodies.J, X[None], frames[None])[0]
+    tension = np.cumsum(loads[::-1, :3], axis=0)
+    finite = (np.all(np.isfinite(D)) and np.all(np.isfinite(bodies.m))
+              and np.all(np.isfinite(bodies.s)) and np.all(np.isfinite(bodies.J))
+              and np.isfinite(np.sum(bodies.m)) and np.all(np.isfinite(loads))
+              and np.all(np.isfinite(tension)))
+    if not finite:
+        raise ModelError(
+            f"the stiffness, mass or centrifugal load of blade {spec.name!r} overflows the "
+            "floating-point range (about 1.8e308): a section property, point mass, radius or "
+            "span is so large, or so small, that products of it do; check the magnitudes of "
+            "the deck's values")
 
 
 def body_loads(m: np.ndarray, s_loc: np.ndarray, J_loc: np.ndarray, x: np.ndarray,

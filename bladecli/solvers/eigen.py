@@ -803,6 +803,12 @@ def solve(
                 simple = [g for g in groups if g.size == 1]
                 _, Yr[:, todo] = _refine(pt, kt, Kt, M, lam[todo], Yr[:, todo], 4, simple)
             lam[todo] = lam_r
+    # a mode at the edge of a mechanism (a cantilever with GJ = 1e-300: torsion at ~0 Hz,
+    # refined by Newton on a nearly singular K - lam M) can come out with entries near the
+    # floating-point limit: scale such columns first, so that x^T M x does not overflow
+    big = np.max(np.abs(Xr), axis=0, initial=0.0)
+    big = np.where(big > 1e100, big, 1.0)
+    Xr = Xr / big
     norms = np.sqrt(np.abs(np.sum(Xr * (M @ Xr), axis=0)))
     Xr = Xr / np.where(norms > 0, norms, 1.0)
     if Yr is not None:

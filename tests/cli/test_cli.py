@@ -196,3 +196,22 @@ def test_the_console_script_runs_blas_single_threaded_unless_told_otherwise() ->
         out = subprocess.run([sys.executable, "-c", code], env={**base, **extra},
                              capture_output=True, text=True, check=True).stdout
         assert expected in out, out
+
+
+def test_an_overflowing_mass_on_a_coned_blade_is_a_model_error(tmp_path) -> None:
+    """m = 1.8e308 on the coned deck: `blade check` said "blade mass inf kg" and exit 0 (with a
+    numpy warning), `blade modes` blamed buckling; both now exit 1 naming the overflow."""
+    import warnings
+
+    text = (Path(__file__).resolve().parents[2] / "decks" / "coned-hingeless.yaml").read_text()
+    assert "m: 11.0 " in text
+    deck = tmp_path / "big.yaml"
+    deck.write_text(text.replace("m: 11.0 ", "m: 1.7976931348623157e308 ", 1))
+    for args in (["check", str(deck)], ["modes", str(deck), "--no-plot", "--out",
+                                        str(tmp_path / "o")]):
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", RuntimeWarning)
+            res = CliRunner().invoke(app, args)
+        assert res.exit_code == 1, res.output
+        assert "overflows the floating-point range" in res.output
+        assert not (tmp_path / "o").exists()

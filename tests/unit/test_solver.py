@@ -87,3 +87,31 @@ def test_a_cantilever_never_reports_a_rigid_complex_mode_on_fine_meshes() -> Non
     assert [m.label for m in fine.modes] == ["1F", "1L", "2F"]
     np.testing.assert_allclose([m.frequency_hz for m in fine.modes],
                                [m.frequency_hz for m in coarse.modes], rtol=1e-3)
+
+
+def test_a_nearly_torsion_free_blade_has_finite_normalised_shapes(tmp_path) -> None:
+    """GJ = 1e-300 on the paper's Table 1 deck (the fuzz test's special number): the torsion
+    modes sit at 1/rev (the propeller moment alone), a cluster whose Newton polish on a nearly
+    singular K - lam M gave shapes near the floating-point limit, and x^T M x overflowed (a
+    numpy warning). The shapes must come out finite and mass-normalised, silently."""
+    import warnings
+    from pathlib import Path
+
+    from bladecli.deck.convert import to_spec
+    from bladecli.deck.load import load_deck
+
+    text = (Path(__file__).resolve().parents[2] / "decks" / "paper-table1.yaml").read_text()
+    assert "GJ: 3.0e4 " in text
+    deck_file = tmp_path / "gj.yaml"
+    deck_file.write_text(text.replace("GJ: 3.0e4 ", "GJ: 1e-300 "))
+    spec = to_spec(load_deck(deck_file))
+    model = assemble(spec)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        r = modes(model, rpm=spec.rpm, count=10)
+    torsion = [m for m in r.modes if m.kind == "torsion"]
+    assert torsion
+    for m in torsion:
+        x = m.complex_shape.reshape(-1)[model.free].real
+        assert np.all(np.isfinite(x))
+        assert float(x @ (model.M @ x)) == pytest.approx(1.0, rel=1e-12)
