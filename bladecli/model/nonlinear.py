@@ -623,6 +623,9 @@ class NonlinearBlade:
     # ------------------------------------------------------------------------------------------
     # tangent and mass
 
+    # a state or load near the floating-point limit gives entries that overflow: they are
+    # reported by the callers' finiteness checks (Newton's, the eigen-solver's), not as warnings
+    @np.errstate(over="ignore", invalid="ignore")
     def jacobian(self, q: np.ndarray, omega2: float, preload: np.ndarray | None = None
                  ) -> sp.csr_matrix:
         """dr/dq at q (all DOFs), exact to round-off.
@@ -776,6 +779,9 @@ class NonlinearBlade:
         blocks[0] = np.eye(NDOF)
         return blocks
 
+    # a state or load near the floating-point limit gives entries that overflow: they are
+    # reported by the callers' finiteness checks (Newton's, the eigen-solver's), not as warnings
+    @np.errstate(over="ignore", invalid="ignore")
     def local_tangent(self, q: np.ndarray, J: sp.csr_matrix) -> sp.csr_matrix:
         """``-(row_transform J local_transform)`` on the free DOFs, sorted CSR.
 

@@ -318,6 +318,9 @@ def _pattern_of(K: sp.spmatrix, M: sp.spmatrix) -> tuple[Pattern, np.ndarray]:
     return pattern, pattern.k0
 
 
+# a residual beyond the floating-point range (a deck at its limits) ends the polish of that pair
+# (its update is not finite): no warning on the way
+@np.errstate(over="ignore", invalid="ignore")
 def _refine(
     pattern: Pattern,
     kvals: np.ndarray,

@@ -237,6 +237,13 @@ def _sweep_path(
         else:
             m = model if model_at is None else model_at(r)
             res = modes(m, rpm=r, count=k, method=method, refine=refine)
+        if len(res.modes) < count:
+            # e.g. complex modes of a deck whose values reach the floating-point limits: a
+            # clear failure, not a pairing of the tracked modes with too few candidates
+            raise SolverError(
+                f"the eigen-solver found {len(res.modes)} of the {count} modes the fan plot "
+                f"tracks at {r:g} rpm (the others are not separated from round-off or are not "
+                "oscillatory); check the magnitudes of the deck's values, or track fewer modes")
         X = np.stack([m.complex_shape.reshape(-1)[free] for m in res.modes], axis=1)
         counter.tick()
         return _State(res, X)
