@@ -578,12 +578,15 @@ def _separate_cluster(X: np.ndarray, M: sp.spmatrix, masks: dict[str, np.ndarray
     weighted kinetic energy, so a space spanned by pure flap and pure lag shapes is split into them.
     """
     w = sum((i + 1.0) * masks[k] for i, k in enumerate(KINDS))
-    Md = M @ X
-    WX = w[:, None] * Md
-    A = X.T @ WX
-    A = 0.5 * (A + A.T)
-    B = X.T @ Md
-    B = 0.5 * (B + B.T)
+    with np.errstate(over="ignore", invalid="ignore"):
+        Md = M @ X
+        WX = w[:, None] * Md
+        A = X.T @ WX
+        A = 0.5 * (A + A.T)
+        B = X.T @ Md
+        B = 0.5 * (B + B.T)
+    if not (np.all(np.isfinite(A)) and np.all(np.isfinite(B))):
+        return X  # a mass at the floating-point limit: the basis stays as solved
     _, C = la.eigh(A, B)
     return X @ C
 
@@ -597,6 +600,8 @@ def _cluster_basis(X: np.ndarray, size: int) -> np.ndarray:
     vectors of [Re X, Im X].
     """
     parts = np.hstack([X.real, X.imag]) if np.iscomplexobj(X) else X
+    big = np.max(np.abs(parts), axis=0, initial=0.0)
+    parts = parts / np.where(big > 0.0, big, 1.0)  # no overflow in the norms below
     U, _, _ = np.linalg.svd(parts / np.maximum(np.linalg.norm(parts, axis=0), 1e-300),
                             full_matrices=False)
     return U[:, :size]
