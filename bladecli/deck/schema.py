@@ -284,13 +284,18 @@ class Rotor(_DeckModel):
         return ROOTS[self.root]
 
 
-def _spring(dof: str, unit: str) -> Any:
-    """Field of one root spring."""
+def _root_field(what: str, dof: str, unit: str) -> Any:
+    """Field of one root spring or damper (``what``) on one DOF."""
     return Field(
         default=0.0,
         ge=0,
-        description=f"Root spring on {dof}, {unit}; only on a free root DOF; default 0",
+        description=f"Root {what} on {dof}, {unit}; only on a free root DOF; default 0",
     )
+
+
+def _spring(dof: str, unit: str) -> Any:
+    """Field of one root spring."""
+    return _root_field("spring", dof, unit)
 
 
 class _RootSix(_DeckModel):
@@ -315,11 +320,7 @@ class RootSprings(_RootSix):
 
 def _damper(dof: str, unit: str) -> Any:
     """Field of one root damper."""
-    return Field(
-        default=0.0,
-        ge=0,
-        description=f"Root damper on {dof}, {unit}; only on a free root DOF; default 0",
-    )
+    return _root_field("damper", dof, unit)
 
 
 class RootDampers(_RootSix):

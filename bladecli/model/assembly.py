@@ -265,6 +265,13 @@ def node_bodies(spec: BladeSpec, mesh: Mesh) -> list[NodeBody]:
     return bodies
 
 
+def bandwidths(rows: np.ndarray, cols: np.ndarray) -> tuple[int, int]:
+    """Lower and upper bandwidth (kl, ku) of a sparsity pattern given by its entries' rows and
+    columns: the largest row - col and col - row (0 for none)."""
+    d = rows - cols
+    return int(max(d.max(initial=0), 0)), int(max((-d).max(initial=0), 0))
+
+
 @dataclass(frozen=True)
 class Pattern:
     """The union sparsity pattern of K0, K2 and M, with each matrix's values on it.
@@ -337,9 +344,7 @@ class Pattern:
         indptr = np.zeros(n + 1, dtype=np.int32)
         np.add.at(indptr, rows + 1, 1)
         indptr = np.cumsum(indptr).astype(np.int32)
-        d = rows - cols
-        kl = int(max(d.max(initial=0), 0))
-        ku = int(max((-d).max(initial=0), 0))
+        kl, ku = bandwidths(rows, cols)
         pattern = cls(n, indptr, cols, rows, values[0], values[1], values[2], kl, ku)
         return pattern, values[3:]
 
@@ -354,9 +359,7 @@ class Pattern:
             return None
         n = K0.shape[0]
         rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(K0.indptr))
-        d = rows - K0.indices
-        kl = int(max(d.max(initial=0), 0))
-        ku = int(max((-d).max(initial=0), 0))
+        kl, ku = bandwidths(rows, K0.indices)
         if np.array_equal(M.indptr, K0.indptr) and np.array_equal(M.indices, K0.indices):
             # M already on the pattern (the model about a steady state)
             return cls(n, K0.indptr, K0.indices, rows, K0.data, K2.data, M.data, kl, ku)
@@ -623,9 +626,7 @@ class _Layout:
         keys = rows * n + k.indices
         m_rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(m.indptr))
         m_slot = np.searchsorted(keys, m_rows * n + m.indices)
-        d = rows - k.indices
-        return cls(k, m, rows, m_slot, int(max(d.max(initial=0), 0)),
-                   int(max((-d).max(initial=0), 0)))
+        return cls(k, m, rows, m_slot, *bandwidths(rows, k.indices))
 
     def pattern(self, K0: sp.csr_matrix, K2: sp.csr_matrix, M: sp.csr_matrix) -> Pattern:
         """The `Pattern` of matrices built by `k` and `m` (as `Pattern.of` finds it)."""

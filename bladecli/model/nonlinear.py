@@ -62,6 +62,7 @@ from bladecli.model.assembly import (
     BladeModel,
     Mesh,
     Pattern,
+    bandwidths,
     build_mesh,
     evaluation_stiffnesses,
     lumped_bodies,
@@ -703,9 +704,7 @@ class NonlinearBlade:
         nf = self.free.size
         fptr = np.concatenate([[0], np.cumsum(np.bincount(fr, minlength=nf))]).astype(np.int32)
         zero = np.zeros(keep.size)
-        d = fr - fc
-        pattern = Pattern(nf, fptr, fc, fr, zero, zero, zero, int(max(d.max(initial=0), 0)),
-                          int(max((-d).max(initial=0), 0)))
+        pattern = Pattern(nf, fptr, fc, fr, zero, zero, zero, *bandwidths(fr, fc))
         # the 6 x 6 node-pair blocks (every one dense: an element couples its nodes fully)
         pairs = np.unique(np.concatenate([
             np.stack([np.repeat(conn, 3, axis=1).ravel(), np.tile(conn, (1, 3)).ravel()], 1),

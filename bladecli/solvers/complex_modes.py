@@ -62,7 +62,7 @@ from scipy.linalg import lapack
 from bladecli.errors import SolverError
 from bladecli.model.assembly import Pattern
 from bladecli.model.quadratic import QuadraticModel
-from bladecli.results import KIND_LETTER, KINDS, EnergyFractions, Mode, ModesResult
+from bladecli.results import KINDS, Mode, ModesResult
 from bladecli.solvers import eigen
 from bladecli.solvers.eigen import (
     DENSE_MAX_DOF,
@@ -627,14 +627,9 @@ def modes_of(qm: QuadraticModel, sol: ComplexEigenSolution, omega: float) -> Mod
     model = qm.model
     masks = eigen._kind_masks(model)
     fractions = complex_energy_fractions(sol.vectors, model.M, masks)
-    counters = dict.fromkeys(KINDS, 0)
     out: list[Mode] = []
-    for j in range(sol.s.size):
-        fr = np.clip(fractions[:, j], 0.0, None)
-        fr = fr / fr.sum() if fr.sum() > 0 else fr
-        energy = EnergyFractions(*(float(v) for v in fr))
+    for j, (energy, label) in enumerate(eigen.labelled_energies(fractions)):
         kind = energy.dominant
-        counters[kind] += 1
         s = complex(sol.s[j])
         wd = abs(s.imag)
         full = _orient_complex(model.expand(sol.vectors[:, j]), kind)
@@ -643,7 +638,7 @@ def modes_of(qm: QuadraticModel, sol: ComplexEigenSolution, omega: float) -> Mod
         shape_imag.setflags(write=False)
         out.append(Mode(
             index=j + 1,
-            label=f"{counters[kind]}{KIND_LETTER[kind]}",
+            label=label,
             kind=kind,
             omega_rad_s=wd,
             frequency_hz=rad_s_to_hz(wd),

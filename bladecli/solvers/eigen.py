@@ -871,14 +871,9 @@ def modes(
     sol = solve(model, omega, count, method=method, refine=refine, start=start)
     masks = _kind_masks(model)
     fractions = energy_fractions(sol.vectors, model.M, masks)
-    counters = dict.fromkeys(KINDS, 0)
     out: list[Mode] = []
-    for j in range(sol.omega2.size):
-        fr = np.clip(fractions[:, j], 0.0, None)
-        fr = fr / fr.sum() if fr.sum() > 0 else fr
-        energy = EnergyFractions(*(float(v) for v in fr))
+    for j, (energy, label) in enumerate(labelled_energies(fractions)):
         kind = energy.dominant
-        counters[kind] += 1
         w2 = float(sol.omega2[j])
         w = float(np.sqrt(max(w2, 0.0)))
         shape = _orient(model.expand(sol.vectors[:, j]), kind)
@@ -886,7 +881,7 @@ def modes(
         out.append(
             Mode(
                 index=j + 1,
-                label=f"{counters[kind]}{KIND_LETTER[kind]}",
+                label=label,
                 kind=kind,
                 omega_rad_s=w,
                 frequency_hz=rad_s_to_hz(w),
@@ -897,6 +892,24 @@ def modes(
             )
         )
     return modes_result(model, omega, sol.solver, out)
+
+
+def labelled_energies(fractions: np.ndarray) -> list[tuple[EnergyFractions, str]]:
+    """Each mode's kinetic-energy fractions (clipped at 0, normalised) and its label, numbered
+    per dominant kind in the order given (1L, 1F, 2F, 1T, ...).
+
+    Args:
+        fractions: (4, k) energy fractions per kind (`energy_fractions`), one column per mode.
+    """
+    counters = dict.fromkeys(KINDS, 0)
+    out = []
+    for j in range(fractions.shape[1]):
+        fr = np.clip(fractions[:, j], 0.0, None)
+        fr = fr / fr.sum() if fr.sum() > 0 else fr
+        energy = EnergyFractions(*(float(v) for v in fr))
+        counters[energy.dominant] += 1
+        out.append((energy, f"{counters[energy.dominant]}{KIND_LETTER[energy.dominant]}"))
+    return out
 
 
 def modes_result(model: BladeModel, omega_rad_s: float, solver: str,

@@ -182,14 +182,18 @@ def _newton(blade: NonlinearBlade, q: np.ndarray, omega2: float,
     settled = False
     fresh, fresh_q = None, q
 
+    def factorised(J: sp.csr_matrix,
+                   why: str = "the tangent is singular (the blade buckles or has a mechanism)"
+                   ) -> object:
+        lu = _factorise(blade, J)
+        if lu is None:
+            raise _NoConvergenceError(res / scale, it, why)
+        return lu
+
     def exact_tangent() -> object:
         nonlocal fresh, fresh_q
         fresh, fresh_q = blade.jacobian(q, omega2), q.copy()
-        lu = _factorise(blade, fresh)
-        if lu is None:
-            raise _NoConvergenceError(res / scale, it, "the tangent is singular (the blade "
-                                      "buckles or has a mechanism)")
-        return lu
+        return factorised(fresh)
 
     for it in range(MAX_ITERATIONS + 1):
         r = blade.residual(q, omega2)
@@ -207,18 +211,13 @@ def _newton(blade: NonlinearBlade, q: np.ndarray, omega2: float,
         newton = False
         if it == 0 and tangent is not None:
             # a neighbouring state's tangent: chord iterations from an extrapolated guess
-            lu = _factorise(blade, tangent)
-            if lu is None:
-                raise _NoConvergenceError(res / scale, it, "the tangent is singular")
+            lu = factorised(tangent, "the tangent is singular")
         elif it == 0:
             # predictor: the tangent with the section loads that balance the new load in the
             # current geometry (their geometric stiffness: the tension stiffening the unloaded
             # blade does not have yet)
             preload = blade.equilibrium_loads(q, omega2) - blade.section_loads(q)
-            lu = _factorise(blade, blade.jacobian(q, omega2, preload))
-            if lu is None:
-                raise _NoConvergenceError(res / scale, it, "the tangent is singular (the blade "
-                                          "buckles or has a mechanism)")
+            lu = factorised(blade.jacobian(q, omega2, preload))
         elif res > previous:
             # the residual grew: a fresh tangent before any chord step
             lu, newton = exact_tangent(), True
