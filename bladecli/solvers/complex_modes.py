@@ -95,6 +95,15 @@ ONE_STEP_RTOL = 1.0e-6
 """A first Newton step below this fraction of |s| ends the polish of a large model: what is left
 is of the order of its square (1e-12), below the round-off of the extended residual."""
 
+POLE_MERGE = 1.3
+"""Relaxation accumulation points -1/mu within this factor of each other are filtered as one
+(`relaxation_poles`): p of the other is then below 0.3, far below the modes' |p| > 1."""
+
+RELAXATION_RTOL = 1.0e-2
+"""A real eigenvalue s with |p(s)| below this (within about 1% of a relaxation point -1/mu of
+the structural damping, `relaxation_poles`) is a relaxation root of an overdamped stiff mode,
+not a mode: dropped, as the relaxation of massless DOFs is."""
+
 MODAL_PAD = 6
 """Normal modes damped by ``structural_damping.modal`` beyond the modes asked for."""
 
@@ -211,7 +220,10 @@ class _Problem:
         """Q(s) (sparse part) on the pattern."""
         p = self.pattern
         if isinstance(s, complex) or np.iscomplexobj(s):
-            return p.k0 + s * p.k2 + (s * s) * p.m
+            out = p.m * complex(s * s)  # in place after the first product: one temporary
+            out += complex(s) * p.k2
+            out += p.k0
+            return out
         return p.values(float(s), -float(s) ** 2)
 
     def factor(self, s: complex) -> _Factor | _LowRank:
@@ -228,16 +240,23 @@ class _Problem:
 
     def damping_apply(self, x: np.ndarray) -> np.ndarray:
         """B x with the modal damping."""
-        out = self.B @ x
+        out = _real_product(self.B, x)
         if self.U is not None:
             out = out + self.U @ (self.V.T @ x)  # type: ignore[union-attr]
         return out
 
-    def derivative(self, s: complex, x: np.ndarray) -> np.ndarray:
-        """Q'(s) x = (2 s M + B) x."""
-        return 2.0 * s * (self.M @ x) + self.damping_apply(x)
+    def products(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(B x with the modal damping, M x) in double, for `derivative` and `residual`."""
+        return self.damping_apply(x), _real_product(self.M, x)
 
-    def residual(self, s: complex, x: np.ndarray) -> np.ndarray:
+    def derivative(self, s: complex, x: np.ndarray,
+                   products: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+        """Q'(s) x = (2 s M + B) x (``products``: B x, M x of `products`, if at hand)."""
+        Bx, Mx = self.products(x) if products is None else products
+        return (2.0 * s) * Mx + Bx
+
+    def residual(self, s: complex, x: np.ndarray,
+                 products: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
         """Q(s) x, the stiff products accumulated in extended precision.
 
         K x in extended precision, the real and imaginary parts one after the other (two
@@ -245,24 +264,48 @@ class _Problem:
         models B x and M x are taken in double, as `bladecli.solvers.eigen` takes M x: G x
         has no cancellation, and the stiff terms of the structural damping C = diag(mu) D...
         enter times |s| mu (1e-2 and less), so their double rounding stays below the
-        extended K x's by that factor; small models take all three in extended precision.
+        extended K x's by that factor; their sum s B x + s^2 M x is added to K x in extended
+        precision (it cancels K x's bending part), real and imaginary parts apart (complex
+        extended arithmetic took half the residual's time). Small models take all three
+        products in extended precision.
+        ``products``: B x (with the modal damping) and M x of `products`, if at hand.
         """
         if self._ext is None:
             small = self.n <= DENSE_MAX_DOF
             self._ext = (ExtendedMatrix(self.K), ExtendedMatrix(self.B) if small else None,
                          ExtendedMatrix(self.M) if small else None)
         Ke, Be, Me = self._ext
+        if Be is None or Me is None:
+            s = complex(s)
+            Bx, Mx = self.products(x) if products is None else products
+            d = s * Bx + (s * s) * Mx
+            re = Ke @ x.real
+            re += d.real.astype(np.longdouble)
+            im = Ke @ x.imag
+            im += d.imag.astype(np.longdouble)
+            out = np.empty(x.shape, dtype=complex)
+            out.real, out.imag = re, im
+            return out
 
-        def ext(E: ExtendedMatrix | None, A: sp.csr_matrix) -> np.ndarray:
-            if E is None:
-                return (A @ x).astype(np.clongdouble)
+        def ext(E: ExtendedMatrix, x: np.ndarray) -> np.ndarray:
             return (E @ x.real).astype(np.clongdouble) + 1j * (E @ x.imag).astype(np.clongdouble)
 
         sl = np.clongdouble(s)
-        r = ext(Ke, self.K) + sl * ext(Be, self.B) + sl * sl * ext(Me, self.M)
+        r = ext(Ke, x) + sl * ext(Be, x) + sl * sl * ext(Me, x)
         if self.U is not None:
             r = r + sl * (self.U @ (self.V.T @ x))  # type: ignore[union-attr]
         return np.asarray(r, dtype=complex)
+
+
+def _real_product(A: sp.spmatrix, x: np.ndarray) -> np.ndarray:
+    """A x for a real sparse A: a complex x as two real columns (scipy otherwise copies A's
+    values to complex on every product: 0.9 of 1.2 ms at 200 elements)."""
+    if not np.iscomplexobj(x):
+        return A @ x
+    xs = np.ascontiguousarray(x)
+    if xs.ndim != 1:
+        return A @ xs.real + 1j * (A @ xs.imag)
+    return np.ascontiguousarray(A @ xs.view(np.float64).reshape(-1, 2)).view(complex).ravel()
 
 
 def _shift(qm: QuadraticModel, K: sp.csr_matrix, omega: float) -> float:
@@ -338,7 +381,7 @@ def _operator(prob: _Problem, lu: _Factor | _LowRank, sigma: float
                                   overwrite_b=True)
         else:
             y1 = lu.solve(rhs)
-        out = np.empty(2 * n)
+        out = np.empty((2 * n, *z.shape[1:]))
         np.negative(y1, out=out[:n])
         out[n:] = z[:n]
         out[n:] += sigma * out[:n]
@@ -347,18 +390,74 @@ def _operator(prob: _Problem, lu: _Factor | _LowRank, sigma: float
     return apply
 
 
-def _transformed(prob: _Problem, sigma: float, k: int, tol: float
-                 ) -> tuple[np.ndarray, np.ndarray]:
-    """The k largest |nu| of T and the x-parts of their vectors."""
+def relaxation_poles(qm: QuadraticModel) -> tuple[float, ...]:
+    """The accumulation points -1/mu of the structural damping's relaxation roots, 1/s.
+
+    With stiffness-proportional damping (``physics.structural_damping.mu``) every stiff mode
+    (axial, shear: omega in the thousands of rad/s on a blade) is overdamped, and its slow root
+    of s^2 + mu omega^2 s + omega^2 = 0 is s = -1/mu (1 + O(1 / (mu omega)^2)): hundreds of real
+    eigenvalues within a fraction 1e-4 of -1/mu for each component's mu (-1000 1/s at
+    mu = 1e-3 s, among the lowest modes of a helicopter blade). They are not vibration modes,
+    and ARPACK cannot separate them (it did not converge in 300 restarts whenever the modes
+    asked reached -1/mu). Components whose -1/mu lie within a factor `POLE_MERGE` of each
+    other share one point (their geometric mean). Empty without ``mu`` damping.
+    """
+    mu = qm.model.spec.damping_mu
+    if mu is None:
+        return ()
+    rates = sorted({1.0 / m for m in mu if m > 0.0 and np.isfinite(1.0 / m)})
+    groups: list[list[float]] = []
+    for r in rates:
+        if groups and r <= POLE_MERGE * groups[-1][0]:
+            groups[-1].append(r)
+        else:
+            groups.append([r])
+    return tuple(-float(np.exp(np.mean(np.log(g)))) for g in groups)
+
+
+def _filter_value(nu: np.ndarray, sigma: float, poles: tuple[float, ...]) -> np.ndarray:
+    """p(nu) = prod (1 + (sigma - a) nu) over the poles a (`_transformed` filters with
+    nu p(nu)); p = prod (s - a) / (s - sigma) vanishes at s = a and is 1 at s = infinity."""
+    p = np.ones_like(nu)
+    for a in poles:
+        p = p * (1.0 + (sigma - a) * nu)
+    return p
+
+
+def _transformed(prob: _Problem, sigma: float, k: int, tol: float,
+                 poles: tuple[float, ...] = ()) -> tuple[np.ndarray, np.ndarray]:
+    """The k largest |nu| of T and the x-parts of their vectors.
+
+    With ``poles`` (`relaxation_poles`) ARPACK iterates with q(T) = T prod (I + (sigma - a) T)
+    instead, which has T's eigenvectors and maps T's nu = 1/(s - sigma) to
+    q = nu p(nu) = prod (s - a) / (s - sigma)^(1 + poles): the relaxation roots at s = a and
+    the infinite eigenvalues to ~0 (the least dominant part of the spectrum), the modes to |q|
+    falling with |s| (for s = i omega, one pole: sqrt(omega^2 + a^2) / (omega^2 + sigma^2),
+    monotone; a heavily damped mode ranks a little lower than by |s|: the ``count`` asked come
+    from the k = 2 (count + pad) found). (p(T) alone maps s = infinity to 1, where the modes
+    above |a| gather too: ARPACK did not converge either.) One more application of T per pole.
+    The nu of each Ritz vector z is its Rayleigh quotient z^H T z / z^H z (one block
+    application).
+    """
     n = prob.n
     lu = prob.factor(sigma)
     apply = _operator(prob, lu, sigma)
     if prob.dense:
         T = np.column_stack([apply(e) for e in np.eye(2 * n)])
         nu, Z = la.eig(T, check_finite=False)
-        order = np.argsort(-np.abs(nu), kind="stable")[:k]
+        order = np.argsort(-np.abs(nu * _filter_value(nu, sigma, poles)), kind="stable")[:k]
         return nu[order], Z[:n, order]
-    op = spla.LinearOperator((2 * n, 2 * n), matvec=apply, dtype=float)
+    if poles:
+        coefficients = [sigma - a for a in poles]
+
+        def filtered(z: np.ndarray) -> np.ndarray:
+            for c in coefficients:
+                z = z + c * apply(z)
+            return apply(z)
+
+        op = spla.LinearOperator((2 * n, 2 * n), matvec=filtered, dtype=float)
+    else:
+        op = spla.LinearOperator((2 * n, 2 * n), matvec=apply, dtype=float)
     k = min(k, 2 * n - 2)
     # a fixed start: the same deck gives the same numbers on every run
     v0 = np.random.default_rng(20240915).standard_normal(2 * n)
@@ -373,6 +472,10 @@ def _transformed(prob: _Problem, sigma: float, k: int, tol: float
         ) from None
     except spla.ArpackError as exc:
         raise SolverError(f"ARPACK did not converge on the complex modes: {exc}") from exc
+    if poles:
+        TZ = apply(np.hstack([Z.real, Z.imag]))
+        TZ = TZ[:, :k] + 1j * TZ[:, k:]
+        nu = np.sum(np.conj(Z) * TZ, axis=0) / np.sum(np.abs(Z) ** 2, axis=0)
     return nu, Z[:n]
 
 
@@ -384,10 +487,11 @@ def _ncv(k: int) -> int:
     return k + max(20, k // 2)
 
 
-def _select(prob: _Problem, sigma: float, nu: np.ndarray, X: np.ndarray, count: int
-            ) -> tuple[np.ndarray, np.ndarray]:
+def _select(prob: _Problem, sigma: float, nu: np.ndarray, X: np.ndarray, count: int,
+            poles: tuple[float, ...] = ()) -> tuple[np.ndarray, np.ndarray]:
     """Eigenvalues s of the transformed ones: one per conjugate pair, rigid modes once each,
-    no relaxation of massless DOFs; ascending |s|, at most ``count``."""
+    no relaxation of massless DOFs or of the structural damping's stiff modes (real s within
+    `RELAXATION_RTOL` of a pole of `relaxation_poles`); ascending |s|, at most ``count``."""
     finite = np.abs(nu) > NU_RTOL * np.max(np.abs(nu))
     s = sigma + 1.0 / nu[finite]
     X = X[:, finite]
@@ -396,6 +500,8 @@ def _select(prob: _Problem, sigma: float, nu: np.ndarray, X: np.ndarray, count: 
     real = ~zero & (np.abs(s.imag) <= REAL_RTOL * np.abs(s))
     s = np.where(real, s.real, s)
     keep = ~zero & (s.imag >= 0.0)
+    if poles:
+        keep &= ~(real & (np.abs(_filter_value(nu[finite], sigma, poles)) < RELAXATION_RTOL))
     M = prob.M
     md = float(M.diagonal().max()) or 1.0
     kinetic = np.real(np.sum(np.conj(X) * (M @ X), axis=0))
@@ -463,9 +569,10 @@ def _refine(prob: _Problem, s0: complex, x0: np.ndarray, left: bool, iterations:
     previous = np.inf
     thorough = prob.n <= DENSE_MAX_DOF
     for it in range(iterations):
-        r = prob.residual(s, x)
-        u = lu.solve(r)
-        w = lu.solve(prob.derivative(s, x))
+        # the residual's and the derivative's solves in one call
+        products = prob.products(x)
+        u, w = lu.solve(np.column_stack([prob.residual(s, x, products),
+                                         prob.derivative(s, x, products)])).T
         vw = np.vdot(v, w)
         if vw == 0.0:
             break
@@ -542,8 +649,9 @@ def solve_complex(
     prob = problem_at(qm, omega_rad_s, count + MODAL_PAD, method)
     sigma = _shift(qm, prob.K, omega_rad_s)
     tol = ARPACK_TOL_REFINED if refine else ARPACK_TOL
-    nu, X = _transformed(prob, sigma, 2 * pad, tol)
-    s, X = _select(prob, sigma, nu, X, count)
+    poles = relaxation_poles(qm)
+    nu, X = _transformed(prob, sigma, 2 * pad, tol, poles)
+    s, X = _select(prob, sigma, nu, X, count, poles)
     s, X, clustered = _separate_clusters(qm, s, X)
     Y = np.zeros_like(X) if left else None
     if refine or left:

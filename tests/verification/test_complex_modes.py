@@ -333,6 +333,48 @@ def test_stiffness_proportional_damping_of_bending_modes_at_rest() -> None:
             assert b.eigenvalue.real == pytest.approx(-mu * w2 / 2, rel=EPS * cond)
 
 
+@pytest.mark.parametrize("elements", [8, 20, 60])
+def test_proportional_damping_with_relaxation_roots_among_the_modes(elements: int) -> None:
+    # the same mu on all six strain components at rest: C = mu K exactly, so every normal mode
+    # w gives s^2 + mu w^2 s + w^2 = 0, s = w (-zeta + j sqrt(1 - zeta^2)), zeta = mu w / 2.
+    # mu = 1.5 / w_6 puts the relaxation roots of the overdamped stiff modes (hundreds of real
+    # eigenvalues within 1e-4 of -1/mu) between the 2nd and 6th modes' |s|: ARPACK did not
+    # converge on them (300 restarts, at every mesh); they are not modes and must not be
+    # reported (8 elements: the dense solver finds them all). The real roots of the few
+    # overdamped modes that are not at -1/mu (mu w of 2 to 10) are eigenvalues like any other
+    # and are reported in the order of |s|: the oscillating modes must be the normal modes
+    # with zeta < 1, in order. The error of Re s: C's own
+    # rounding, eps |x|^T |C| |x| / |x^T C x| relative (the stiff shear terms cancel in a
+    # bending mode's damping), times 10 for the sums' accumulation; |s| and Im s besides are
+    # within the polish of both solvers (1e-9 of |s|)
+    spec = uniform_spec(length=5.0, m=10.0, EIy=1e5, EIz=1e7, GJ=1e6, Jx=1e-3, EA=1e9, GA=1e9,
+                        elements=elements)
+    model = assemble(spec)
+    normal = solve(model, 0.0, 8)
+    w = np.sqrt(normal.omega2)
+    mu = 1.5 / w[5]
+    damped = dataclasses.replace(spec, damping_mu=(mu,) * 6)
+    qm = straight_quadratic(assemble(damped))
+    r = complex_modes(qm, rpm=0.0, count=8)
+    assert len(r.modes) == 8
+    relaxing = [m for m in r.modes if abs(m.eigenvalue * mu + 1.0) < 1e-3]
+    assert not relaxing
+    oscillating = [m for m in r.modes if m.eigenvalue.imag > 0.0]
+    underdamped = int(np.sum(mu * w < 2.0))
+    assert len(oscillating) >= 5 and len(oscillating) <= underdamped
+    labels = [m.label for m in modes(model, rpm=0.0, count=8).modes]
+    assert [m.label for m in oscillating] == labels[:len(oscillating)]
+    absC = abs(qm.C)
+    for j, mode in enumerate(oscillating):
+        x = normal.vectors[:, j]
+        cond = (abs(x) @ (absC @ abs(x))) / abs(x @ (qm.C @ x))
+        zeta = mu * w[j] / 2
+        expected = w[j] * complex(-zeta, np.sqrt(1.0 - zeta**2))
+        s = mode.eigenvalue
+        assert abs(s.real - expected.real) <= 10 * EPS * cond * abs(expected.real) + 1e-9 * w[j]
+        assert abs(s.imag - expected.imag) <= 10 * EPS * cond * abs(expected.real) + 1e-9 * w[j]
+
+
 def test_repeated_eigenvalues_are_split_by_kind() -> None:
     # GJ / Jx = EA / m = 1e7: the first torsion and axial modes are one repeated eigenvalue at
     # rest; with damping on (complex modes) each must come out as one clean kind, as the
