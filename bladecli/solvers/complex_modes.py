@@ -91,9 +91,13 @@ MASSLESS_RTOL = 1.0e-12
 """A (real) eigenvalue whose shape has a kinetic energy x^H M x below this fraction of
 max(diag M) |x|^2 is the relaxation of DOFs without inertia, not a mode."""
 
-ONE_STEP_RTOL = 1.0e-6
-"""A first Newton step below this fraction of |s| ends the polish of a large model: what is left
-is of the order of its square (1e-12), below the round-off of the extended residual."""
+CONVERGED_RTOL = 1.0e-12
+"""A Newton update below this fraction of |s| ends the polish of a large model (small ones
+iterate to the round-off of the extended residual). One step does not suffice: the step is
+solved with the double-precision LU of the nearly singular Q(s0), so it removes only a factor
+eps kappa of the error (measured on the ElastoDyn-derived NREL 5MW and IEA 22 MW decks at 40
+elements: 1e-7 -> 3e-10 -> 1e-13 of |s|, where a stop after one step had left 1e-11 to
+3e-10)."""
 
 POLE_MERGE = 1.3
 """Relaxation accumulation points -1/mu within this factor of each other are filtered as one
@@ -204,12 +208,15 @@ class _Problem:
     """K, B (sparse part), M and the low-rank modal damping U V^T at one rotor speed."""
 
     def __init__(self, pattern: Pattern, U: np.ndarray | None, V: np.ndarray | None,
-                 dense: bool, rigid: bool = True) -> None:
+                 dense: bool, rigid: bool = True, stiff_damping: bool = False) -> None:
         """Args: pattern: K (``k0``), B (``k2``) and M (``m``) on one pattern; rigid: whether
         the blade can have rigid (s = 0) modes (`bladecli.solvers.eigen.may_have_rigid_modes`:
-        a cantilever cannot, and its lowest modes are never snapped to 0)."""
+        a cantilever cannot, and its lowest modes are never snapped to 0); stiff_damping: B
+        holds stiffness-proportional damping (its residual products then need extended
+        precision, `residual`)."""
         self.pattern = pattern
         self.rigid = rigid
+        self.stiff_damping = stiff_damping
         self.K, self.B, self.M = (pattern.csr(v) for v in (pattern.k0, pattern.k2, pattern.m))
         self.U, self.V = U, V
         self.n = pattern.n
@@ -261,27 +268,40 @@ class _Problem:
 
         K x in extended precision, the real and imaginary parts one after the other (two
         single-column products are 1.7 times faster than one of two columns). On large
-        models B x and M x are taken in double, as `bladecli.solvers.eigen` takes M x: G x
-        has no cancellation, and the stiff terms of the structural damping C = diag(mu) D...
-        enter times |s| mu (1e-2 and less), so their double rounding stays below the
-        extended K x's by that factor; their sum s B x + s^2 M x is added to K x in extended
-        precision (it cancels K x's bending part), real and imaginary parts apart (complex
-        extended arithmetic took half the residual's time). Small models take all three
-        products in extended precision.
+        models M x is taken in double, as `bladecli.solvers.eigen` takes it, and so is B x
+        when it is only the Coriolis matrix and root dampers (no cancellation). The
+        structural damping C = diag(mu) D... has the stiff EA and GA terms times mu: its
+        double rounding is |s| mu times K x's in double, a relative error of 1e-7 on the
+        lowest eigenvalues of stiff blades, so |s| mu (5e-3 on NREL 5MW at mu = 1e-3) of that
+        is well above the extended K x's round-off (measured: Newton's updates wandered at 1e-10
+        of |s| instead of contracting to 1e-13): with it B x is extended too. The products in
+        double, s B x + s^2 M x, are added to K x in extended precision (they cancel K x's
+        bending part), real and imaginary parts apart (complex extended arithmetic took half
+        the residual's time). Small models take all three products in extended precision.
         ``products``: B x (with the modal damping) and M x of `products`, if at hand.
         """
         if self._ext is None:
             small = self.n <= DENSE_MAX_DOF
-            self._ext = (ExtendedMatrix(self.K), ExtendedMatrix(self.B) if small else None,
+            self._ext = (ExtendedMatrix(self.K),
+                         ExtendedMatrix(self.B) if small or self.stiff_damping else None,
                          ExtendedMatrix(self.M) if small else None)
         Ke, Be, Me = self._ext
-        if Be is None or Me is None:
+        if Me is None:
             s = complex(s)
             Bx, Mx = self.products(x) if products is None else products
-            d = s * Bx + (s * s) * Mx
             re = Ke @ x.real
-            re += d.real.astype(np.longdouble)
             im = Ke @ x.imag
+            if Be is None:
+                d = s * Bx + (s * s) * Mx
+            else:
+                d = (s * s) * Mx
+                if self.U is not None:
+                    d = d + s * (self.U @ (self.V.T @ x))  # type: ignore[union-attr]
+                b_re, b_im = Be @ x.real, Be @ x.imag
+                sr, si = np.longdouble(s.real), np.longdouble(s.imag)
+                re += sr * b_re - si * b_im
+                im += sr * b_im + si * b_re
+            re += d.real.astype(np.longdouble)
             im += d.imag.astype(np.longdouble)
             out = np.empty(x.shape, dtype=complex)
             out.real, out.imag = re, im
@@ -347,7 +367,9 @@ def problem_at(qm: QuadraticModel, omega_rad_s: float, modal_count: int,
     at_speed = dataclasses.replace(base, k0=base.k0 + w * w * base.k2, k2=w * g1 + c)
     U, V = _modal_factors(qm, omega_rad_s, modal_count)
     dense = method == "dense" or (method == "auto" and model.n_dof <= DENSE_MAX_DOF)
-    return _Problem(at_speed, U, V, dense, eigen.may_have_rigid_modes(qm.model.spec))
+    mu = model.spec.damping_mu
+    stiff = mu is not None and any(m != 0.0 for m in mu)
+    return _Problem(at_speed, U, V, dense, eigen.may_have_rigid_modes(model.spec), stiff)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -557,11 +579,13 @@ def _refine(prob: _Problem, s0: complex, x0: np.ndarray, left: bool, iterations:
             ) -> tuple[complex, np.ndarray, np.ndarray | None]:
     """Newton (chord) polish of one pair on Q(s) x = 0, x0^H x = 1, and its left vector.
 
-    The first step is a full Newton step (the Jacobian is exact at s0): from ARPACK's pair,
-    within ~1e-6 of |s| on the stiffest blades, it leaves an error of the order of the square
-    of its size relative to |s| (times |s| over the gap to the next eigenvalue). Large models
-    stop there when the step was below `ONE_STEP_RTOL` of |s|; small ones iterate to the
-    round-off of the extended residual (it costs microseconds).
+    The first step is a full Newton step (the Jacobian is exact at s0), the later ones chord
+    steps on the same LU; each removes a factor of about eps kappa(Q(s0)) of the error (the
+    steps are solved in double precision: a mixed-precision iterative refinement). Large
+    models stop once an update is below `CONVERGED_RTOL` of |s|, or when the updates contract
+    and what is left, |ds| rate / (1 - rate), is below 1e-13 of |s|, as the normal modes do
+    (`bladecli.solvers.eigen`); small ones iterate to the round-off of the extended residual
+    (it costs microseconds).
     """
     lu = prob.factor(s0)
     v = x0 / np.vdot(x0, x0)
@@ -581,11 +605,13 @@ def _refine(prob: _Problem, s0: complex, x0: np.ndarray, left: bool, iterations:
             break
         x = x - u - w * ds
         s += ds
+        rate = abs(ds) / previous if np.isfinite(previous) else 1.0
         previous = abs(ds)
         # converged, or at the round-off of the extended residual (updates stagnate at 1e-13
         # to 1e-11 of |s| on stiff blades, as the normal modes' do)
-        if abs(ds) <= 1e-13 * max(abs(s), 1e-300) or (
-                not thorough and it == 0 and abs(ds) <= ONE_STEP_RTOL * abs(s)):
+        scale = max(abs(s), 1e-300)
+        if abs(ds) <= 1e-13 * scale or (not thorough and (abs(ds) <= CONVERGED_RTOL * scale or (
+                rate < 0.5 and abs(ds) * rate / (1.0 - rate) <= 1e-13 * scale))):
             break
     if abs(s - s0) > 1e-4 * max(abs(s0), 1e-300):  # ran off to another eigenvalue
         s, x = complex(s0), x0
