@@ -91,13 +91,18 @@ MASSLESS_RTOL = 1.0e-12
 """A (real) eigenvalue whose shape has a kinetic energy x^H M x below this fraction of
 max(diag M) |x|^2 is the relaxation of DOFs without inertia, not a mode."""
 
-CONVERGED_RTOL = 1.0e-12
-"""A Newton update below this fraction of |s| ends the polish of a large model (small ones
-iterate to the round-off of the extended residual). One step does not suffice: the step is
-solved with the double-precision LU of the nearly singular Q(s0), so it removes only a factor
-eps kappa of the error (measured on the ElastoDyn-derived NREL 5MW and IEA 22 MW decks at 40
-elements: 1e-7 -> 3e-10 -> 1e-13 of |s|, where a stop after one step had left 1e-11 to
-3e-10)."""
+TARGET_RTOL = 1.0e-11
+"""Accuracy of a polished eigenvalue of a large model, relative to |s| (that of the refined
+normal modes, `bladecli.solvers.eigen`; the extended residual's own round-off is 1e-13 to
+1e-11 of |s| on the stiffest decks)."""
+
+CONTRACTION_BOUND = 1.0e-2
+"""Bound on the factor by which a Newton step reduces the eigenvalue's error. The steps are
+solved with the double-precision LU of the nearly singular Q(s0): a mixed-precision iterative
+refinement, each step removing a factor of about eps kappa (measured on the ElastoDyn-derived
+NREL 5MW and IEA 22 MW decks at 40 elements and the Wright blade at 200: 2e-4 to 2e-3, e.g.
+1e-7 -> 2e-10 -> 1e-13 of |s|). A step of size |ds| leaves at most |ds| times this: the polish
+stops once that is below `TARGET_RTOL` |s|."""
 
 POLE_MERGE = 1.3
 """Relaxation accumulation points -1/mu within this factor of each other are filtered as one
@@ -208,15 +213,14 @@ class _Problem:
     """K, B (sparse part), M and the low-rank modal damping U V^T at one rotor speed."""
 
     def __init__(self, pattern: Pattern, U: np.ndarray | None, V: np.ndarray | None,
-                 dense: bool, rigid: bool = True, stiff_damping: bool = False) -> None:
+                 dense: bool, rigid: bool = True, mu_max: float = 0.0) -> None:
         """Args: pattern: K (``k0``), B (``k2``) and M (``m``) on one pattern; rigid: whether
         the blade can have rigid (s = 0) modes (`bladecli.solvers.eigen.may_have_rigid_modes`:
-        a cantilever cannot, and its lowest modes are never snapped to 0); stiff_damping: B
-        holds stiffness-proportional damping (its residual products then need extended
-        precision, `residual`)."""
+        a cantilever cannot, and its lowest modes are never snapped to 0); mu_max: the
+        largest stiffness-proportional damping coefficient in B, s (`residual`)."""
         self.pattern = pattern
         self.rigid = rigid
-        self.stiff_damping = stiff_damping
+        self.mu_max = mu_max
         self.K, self.B, self.M = (pattern.csr(v) for v in (pattern.k0, pattern.k2, pattern.m))
         self.U, self.V = U, V
         self.n = pattern.n
@@ -263,18 +267,19 @@ class _Problem:
         return (2.0 * s) * Mx + Bx
 
     def residual(self, s: complex, x: np.ndarray,
-                 products: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+                 products: tuple[np.ndarray, np.ndarray] | None = None,
+                 extended_damping: bool = False) -> np.ndarray:
         """Q(s) x, the stiff products accumulated in extended precision.
 
         K x in extended precision, the real and imaginary parts one after the other (two
         single-column products are 1.7 times faster than one of two columns). On large
         models M x is taken in double, as `bladecli.solvers.eigen` takes it, and so is B x
-        when it is only the Coriolis matrix and root dampers (no cancellation). The
-        structural damping C = diag(mu) D... has the stiff EA and GA terms times mu: its
-        double rounding is |s| mu times K x's in double, a relative error of 1e-7 on the
-        lowest eigenvalues of stiff blades, so |s| mu (5e-3 on NREL 5MW at mu = 1e-3) of that
-        is well above the extended K x's round-off (measured: Newton's updates wandered at 1e-10
-        of |s| instead of contracting to 1e-13): with it B x is extended too. The products in
+        unless ``extended_damping``: the Coriolis matrix and root dampers have no
+        cancellation, but the structural damping C = diag(mu) D... has the stiff EA and GA
+        terms times mu, and its double rounding is |s| mu times that of K x in double (the
+        error of the unpolished eigenvalue, 1e-7 of |s| on the lowest modes of stiff blades;
+        |s| mu is 5e-3 on NREL 5MW at mu = 1e-3: Newton's updates wandered at 1e-10 of |s|
+        instead of contracting; `_refine` decides per mode). The products in
         double, s B x + s^2 M x, are added to K x in extended precision (they cancel K x's
         bending part), real and imaginary parts apart (complex extended arithmetic took half
         the residual's time). Small models take all three products in extended precision.
@@ -282,8 +287,7 @@ class _Problem:
         """
         if self._ext is None:
             small = self.n <= DENSE_MAX_DOF
-            self._ext = (ExtendedMatrix(self.K),
-                         ExtendedMatrix(self.B) if small or self.stiff_damping else None,
+            self._ext = (ExtendedMatrix(self.K), ExtendedMatrix(self.B) if small else None,
                          ExtendedMatrix(self.M) if small else None)
         Ke, Be, Me = self._ext
         if Me is None:
@@ -291,7 +295,10 @@ class _Problem:
             Bx, Mx = self.products(x) if products is None else products
             re = Ke @ x.real
             im = Ke @ x.imag
-            if Be is None:
+            if extended_damping and Be is None:
+                Be = ExtendedMatrix(self.B)
+                self._ext = (Ke, Be, Me)
+            if not extended_damping:
                 d = s * Bx + (s * s) * Mx
             else:
                 d = (s * s) * Mx
@@ -367,9 +374,8 @@ def problem_at(qm: QuadraticModel, omega_rad_s: float, modal_count: int,
     at_speed = dataclasses.replace(base, k0=base.k0 + w * w * base.k2, k2=w * g1 + c)
     U, V = _modal_factors(qm, omega_rad_s, modal_count)
     dense = method == "dense" or (method == "auto" and model.n_dof <= DENSE_MAX_DOF)
-    mu = model.spec.damping_mu
-    stiff = mu is not None and any(m != 0.0 for m in mu)
-    return _Problem(at_speed, U, V, dense, eigen.may_have_rigid_modes(model.spec), stiff)
+    mu_max = max((abs(m) for m in model.spec.damping_mu or ()), default=0.0)
+    return _Problem(at_speed, U, V, dense, eigen.may_have_rigid_modes(model.spec), mu_max)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -582,20 +588,24 @@ def _refine(prob: _Problem, s0: complex, x0: np.ndarray, left: bool, iterations:
     The first step is a full Newton step (the Jacobian is exact at s0), the later ones chord
     steps on the same LU; each removes a factor of about eps kappa(Q(s0)) of the error (the
     steps are solved in double precision: a mixed-precision iterative refinement). Large
-    models stop once an update is below `CONVERGED_RTOL` of |s|, or when the updates contract
-    and what is left, |ds| rate / (1 - rate), is below 1e-13 of |s|, as the normal modes do
-    (`bladecli.solvers.eigen`); small ones iterate to the round-off of the extended residual
-    (it costs microseconds).
+    models stop once what a step leaves, |ds| `CONTRACTION_BOUND`, is below `TARGET_RTOL` |s|,
+    or when the updates stop contracting (the round-off of the extended residual). With
+    structural damping (mu) the residual's damping products are extended too
+    (`_Problem.residual`; taking them in double for the first step and extended after left
+    4e-10 of |s| on NREL 5MW at mu = 1e-3, where their first-order estimate mu |s| times the
+    step said 1e-11). Small models iterate to the round-off of the extended residual (it costs
+    microseconds).
     """
     lu = prob.factor(s0)
     v = x0 / np.vdot(x0, x0)
     x, s = x0.copy(), complex(s0)
     previous = np.inf
     thorough = prob.n <= DENSE_MAX_DOF
+    extended_damping = prob.mu_max > 0.0
     for it in range(iterations):
         # the residual's and the derivative's solves in one call
         products = prob.products(x)
-        u, w = lu.solve(np.column_stack([prob.residual(s, x, products),
+        u, w = lu.solve(np.column_stack([prob.residual(s, x, products, extended_damping),
                                          prob.derivative(s, x, products)])).T
         vw = np.vdot(v, w)
         if vw == 0.0:
@@ -610,8 +620,11 @@ def _refine(prob: _Problem, s0: complex, x0: np.ndarray, left: bool, iterations:
         # converged, or at the round-off of the extended residual (updates stagnate at 1e-13
         # to 1e-11 of |s| on stiff blades, as the normal modes' do)
         scale = max(abs(s), 1e-300)
-        if abs(ds) <= 1e-13 * scale or (not thorough and (abs(ds) <= CONVERGED_RTOL * scale or (
-                rate < 0.5 and abs(ds) * rate / (1.0 - rate) <= 1e-13 * scale))):
+        if abs(ds) <= 1e-13 * scale:
+            break
+        if thorough:
+            continue
+        if abs(ds) * CONTRACTION_BOUND <= TARGET_RTOL * scale or (it > 0 and rate >= 0.5):
             break
     if abs(s - s0) > 1e-4 * max(abs(s0), 1e-300):  # ran off to another eigenvalue
         s, x = complex(s0), x0
