@@ -551,9 +551,12 @@ def _select(prob: _Problem, sigma: float, nu: np.ndarray, X: np.ndarray, count: 
 def _separate_clusters(qm: QuadraticModel, s: np.ndarray, X: np.ndarray
                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Repeated eigenvalues (within `eigen.CLUSTER_RTOL`, e.g. a torsion and an axial mode of
-    equal GJ/Jx and EA/m at rest) come out as arbitrary combinations of their eigenspace: split
-    it into shapes of one kind each, as `bladecli.solvers.eigen` does for normal modes, by the
-    Hermitian eigenproblem of the kinetic energy weighted by kind.
+    equal GJ/Jx and EA/m at rest, or the rigid flap and lag modes of an articulated blade at
+    rest) come out as arbitrary combinations of their eigenspace: split it into shapes of one
+    kind each, as `bladecli.solvers.eigen` does for normal modes, by the Hermitian
+    eigenproblem of the kinetic energy weighted by kind. (Rigid modes left mixed made the
+    complex fan plot of decks/paper-table1.yaml from 0 RPM pair them at MAC 0.5 and halve its
+    first steps to no end: 25 s and an ambiguity note, 5 s without.)
 
     Returns:
         s (a cluster's eigenvalues replaced by their mean), X, and (k,) True on clustered
@@ -568,7 +571,7 @@ def _separate_clusters(qm: QuadraticModel, s: np.ndarray, X: np.ndarray
         j = i + 1
         while j < s.size and abs(s[j] - s[i]) <= eigen.CLUSTER_RTOL * max(abs(s[i]), 1e-300):
             j += 1
-        if j - i > 1 and s[i] != 0.0:
+        if j - i > 1:
             Xc = X[:, i:j]
             MX = M @ Xc
             A = np.conj(Xc).T @ (w[:, None] * MX)
@@ -695,11 +698,11 @@ def solve_complex(
     Y = np.zeros_like(X) if left else None
     if refine or left:
         for j in range(s.size):
-            if clustered[j]:  # a (numerically) repeated eigenvalue: kept as separated by kind
-                continue
             if s[j] == 0.0:
                 if Y is not None:  # a rigid mode: its left vector solves K^T y = 0
                     Y[:, j] = _rigid_left(prob, X[:, j])
+                continue
+            if clustered[j]:  # a (numerically) repeated eigenvalue: kept as separated by kind
                 continue
             sj, xj, yj = _refine(prob, complex(s[j]), X[:, j], left, 4 if refine else 0)
             s[j], X[:, j] = sj, xj

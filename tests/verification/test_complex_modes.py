@@ -375,6 +375,25 @@ def test_proportional_damping_with_relaxation_roots_among_the_modes(elements: in
         assert abs(s.imag - expected.imag) <= 10 * EPS * cond * abs(expected.real) + 1e-9 * w[j]
 
 
+def test_rigid_modes_at_rest_are_one_kind_each() -> None:
+    # the articulated blade at rest has two rigid modes (s = 0, a double root each): the flap
+    # and the lag hinge rotations. Any combination of the two is an eigenvector; the complex
+    # modes must give one of each kind, as the normal modes do (left mixed, the complex fan
+    # plot from 0 RPM paired them at MAC 0.5). Each energy fraction is exact up to the
+    # round-off of the separation's 2 x 2 Hermitian eigenproblem (1e-12 with margin)
+    deck = load_deck(DECKS / "paper-table1.yaml")
+    spec = dataclasses.replace(to_spec(deck), coriolis=True)
+    model = assemble(spec)
+    normal = modes(model, rpm=0.0, count=4)
+    r = complex_modes(straight_quadratic(model), rpm=0.0, count=4)
+    rigid = [m for m in r.modes if m.eigenvalue == 0.0]
+    assert len(rigid) == 2
+    assert sorted(m.kind for m in rigid) == ["flap", "lag"]
+    for m in rigid:
+        assert getattr(m.energy, m.kind) >= 1.0 - 1e-12
+    assert [m.label for m in r.modes] == [m.label for m in normal.modes]
+
+
 def test_repeated_eigenvalues_are_split_by_kind() -> None:
     # GJ / Jx = EA / m = 1e7: the first torsion and axial modes are one repeated eigenvalue at
     # rest; with damping on (complex modes) each must come out as one clean kind, as the
