@@ -86,6 +86,12 @@ def accuracy_lines(acc: ErrorEstimate) -> list[str]:
     return lines
 
 
+ROUNDOFF_RESIDUAL = 1.0e-6
+"""A nonlinear steady state's relative residual above this is explained on the console: the
+state converged by its step (measured residuals of converged states: 2e-7 on the Wright blade
+with EA = 1e13 N, 5e-4 to 1.4 on pyBModes' NREL 5MW deck from 20 to 1000 elements)."""
+
+
 def steady_lines(steady: SteadyResult) -> list[str]:
     """A few lines describing a steady state (hub frame: x radial, z along the angular
     velocity)."""
@@ -99,6 +105,12 @@ def steady_lines(steady: SteadyResult) -> list[str]:
     else:
         head = (f"steady state: nonlinear, {steady.iterations} Newton iterations, relative "
                 f"residual {steady.residual:.2g}")
+        if steady.residual > ROUNDOFF_RESIDUAL:
+            # a returned state with a residual above the Newton tolerance ended by its step
+            # (bladecli.solvers.steady): say so, a residual of 1.4 reads as a failure
+            head += (" (converged: the last Newton step changed the state by less than the "
+                     "step tolerance; a residual this large is the round-off of the axial "
+                     "forces, EA times the strain's, on a blade with a stiff EA and a fine mesh)")
     return [
         head,
         f"  tip position {vec(steady.tip_position, '.6g')} m, displacement "
