@@ -88,9 +88,11 @@ def solve_with_estimate(spec: BladeSpec, rpm: float | None, count: int, method: 
 
 
 def _order(lam: Sequence[float], n: Sequence[int]) -> float:
-    """Convergence order p of lam(h) = lam + c h^p through three meshes (h = 1 / n)."""
-    from scipy.optimize import brentq
+    """Convergence order p of lam(h) = lam + c h^p through three meshes (h = 1 / n).
 
+    The root of f(p) on [0.2, 12] by bisection (60 halvings: to the round-off of p), NaN when
+    f has the same sign at both ends. (scipy.optimize's brentq did the same; its import alone
+    took 0.25 s of a `--tol` run's start.)"""
     (l1, l2, l3), (n1, n2, n3) = lam, n
     d12, d23 = l1 - l2, l2 - l3
     if d12 == 0.0 or d23 == 0.0 or d12 * d23 < 0.0:
@@ -100,10 +102,22 @@ def _order(lam: Sequence[float], n: Sequence[int]) -> float:
     def f(p: float) -> float:
         return (n1**-p - n2**-p) / (n2**-p - n3**-p) - target
 
-    try:
-        return float(brentq(f, 0.2, 12.0))
-    except ValueError:
+    lo, hi = 0.2, 12.0
+    f_lo, f_hi = f(lo), f(hi)
+    if not (np.isfinite(f_lo) and np.isfinite(f_hi)) or f_lo * f_hi > 0.0:
         return math.nan
+    if f_lo == 0.0:
+        return lo
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        f_mid = f(mid)
+        if f_mid == 0.0:
+            return mid
+        if (f_mid < 0.0) == (f_lo < 0.0):
+            lo, f_lo = mid, f_mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
 
 
 def observed_order(fine: ModesResult, previous: ModesResult, coarse_elements: int,
