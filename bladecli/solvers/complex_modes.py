@@ -104,6 +104,13 @@ NREL 5MW and IEA 22 MW decks at 40 elements and the Wright blade at 200: 2e-4 to
 1e-7 -> 2e-10 -> 1e-13 of |s|). A step of size |ds| leaves at most |ds| times this: the polish
 stops once that is below `TARGET_RTOL` |s|."""
 
+UNFILTERED_RESTARTS = 30
+"""ARPACK restarts allowed without the relaxation filter on a model that has relaxation points
+(`solve_complex`): the unfiltered solve converges in 1 to 10 restarts when the points lie
+beyond the modes asked (the filter would cost 1.6 times as much there: 127 applications of T
+instead of 72 on the Wright blade with mu = 1e-4, whose -1/mu = -1e4 1/s is far above its modes),
+and never when they lie among them; then the filtered solve follows."""
+
 POLE_MERGE = 1.3
 """Relaxation accumulation points -1/mu within this factor of each other are filtered as one
 (`relaxation_poles`): p of the other is then below 0.3, far below the modes' |p| > 1."""
@@ -130,12 +137,14 @@ class ComplexEigenSolution:
         vectors: (n, k) right eigenvectors, x^H M x = 1.
         left: (n, k) left eigenvectors y (y^H Q(s) = 0, y^H Q'(s) x = 1) or None.
         solver: "dense" or "sparse".
+        filtered: whether ARPACK iterated with the relaxation filter (`_transformed`).
     """
 
     s: np.ndarray
     vectors: np.ndarray
     left: np.ndarray | None
     solver: str
+    filtered: bool = False
 
 
 # ----------------------------------------------------------------------------------------------
@@ -453,7 +462,8 @@ def _filter_value(nu: np.ndarray, sigma: float, poles: tuple[float, ...]) -> np.
 
 
 def _transformed(prob: _Problem, sigma: float, k: int, tol: float,
-                 poles: tuple[float, ...] = ()) -> tuple[np.ndarray, np.ndarray]:
+                 poles: tuple[float, ...] = (), maxiter: int = eigen.ARPACK_MAXITER
+                 ) -> tuple[np.ndarray, np.ndarray]:
     """The k largest |nu| of T and the x-parts of their vectors.
 
     With ``poles`` (`relaxation_poles`) ARPACK iterates with q(T) = T prod (I + (sigma - a) T)
@@ -491,10 +501,10 @@ def _transformed(prob: _Problem, sigma: float, k: int, tol: float,
     v0 = np.random.default_rng(20240915).standard_normal(2 * n)
     try:
         nu, Z = spla.eigs(op, k=k, which="LM", tol=tol, ncv=min(2 * n - 1, _ncv(k)), v0=v0,
-                          maxiter=eigen.ARPACK_MAXITER)
+                          maxiter=maxiter)
     except spla.ArpackNoConvergence:
         raise SolverError(
-            f"ARPACK did not converge on the complex modes in {eigen.ARPACK_MAXITER} restarts: "
+            f"ARPACK did not converge on the complex modes in {maxiter} restarts: "
             "the lowest modes are not separated to working precision (check the magnitudes of "
             "the deck's values)"
         ) from None
@@ -654,6 +664,7 @@ def solve_complex(
     refine: bool = True,
     left: bool = False,
     pad: int = PAD,
+    relaxation_filter: bool | None = None,
 ) -> ComplexEigenSolution:
     """The ``count`` complex eigenpairs of lowest |s| at a rotor speed.
 
@@ -666,6 +677,10 @@ def solve_complex(
         left: also return the left eigenvectors (scaled y^H Q'(s) x = 1); needs ``refine``
             (they come from its factorisation; with ``refine=False`` one LU per pair is made).
         pad: modes solved beyond ``count`` (see `PAD`).
+        relaxation_filter: with structural damping (`relaxation_poles`), whether ARPACK
+            iterates with the relaxation filter: None tries without it first
+            (`UNFILTERED_RESTARTS`), then with it; a sweep passes what the previous speed
+            needed (``filtered`` of its solution).
 
     Returns:
         The eigenpairs, ascending |s|, x^H M x = 1.
@@ -692,7 +707,21 @@ def solve_complex(
     sigma = _shift(qm, prob.K, omega_rad_s)
     tol = ARPACK_TOL_REFINED if refine else ARPACK_TOL
     poles = relaxation_poles(qm)
-    nu, X = _transformed(prob, sigma, 2 * pad, tol, poles)
+    filtered = False
+    if prob.dense or not poles:  # LAPACK orders the eigenvalues by the filter (no cost)
+        nu, X = _transformed(prob, sigma, 2 * pad, tol, poles)
+    elif relaxation_filter is False:
+        nu, X = _transformed(prob, sigma, 2 * pad, tol)
+    else:
+        filtered = True
+        if relaxation_filter is None:
+            try:
+                nu, X = _transformed(prob, sigma, 2 * pad, tol, (), UNFILTERED_RESTARTS)
+                filtered = False
+            except SolverError:
+                pass
+        if filtered:
+            nu, X = _transformed(prob, sigma, 2 * pad, tol, poles)
     s, X = _select(prob, sigma, nu, X, count, poles)
     s, X, clustered = _separate_clusters(qm, s, X)
     Y = np.zeros_like(X) if left else None
@@ -713,7 +742,8 @@ def solve_complex(
     X = X / np.where(norms > 0, norms, 1.0)
     if Y is not None:
         Y = Y * np.where(norms > 0, norms, 1.0)  # keeps y^H Q'(s) x = 1
-    return ComplexEigenSolution(s=s, vectors=X, left=Y, solver="dense" if prob.dense else "sparse")
+    return ComplexEigenSolution(s=s, vectors=X, left=Y, solver="dense" if prob.dense else "sparse",
+                                filtered=filtered)
 
 
 def _rigid_left(prob: _Problem, x: np.ndarray) -> np.ndarray:

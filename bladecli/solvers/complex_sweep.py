@@ -298,6 +298,7 @@ class ComplexSweep:
         self._pairs: dict[float, _Pairs] = {}
         self._skip = 0
         self._backoff = 1
+        self._filter: bool | None = None
 
     def __call__(self, rpm: float, count: int) -> ModesResult:
         """The ``count`` modes of lowest |s| at ``rpm`` rev/min."""
@@ -325,10 +326,17 @@ class ComplexSweep:
         with converged left vectors, to continue from."""
         self.arpack_solves += 1
         if not prepare:
-            return solve_complex(qm, omega, count, method=self.method, refine=False)
+            sol = solve_complex(qm, omega, count, method=self.method, refine=False,
+                                relaxation_filter=self._filter)
+            self._filter = sol.filtered or None
+            return sol
         n_mass = _n_inertial(qm.model.M)
         full = solve_complex(qm, omega, max(count, min(count + SWEEP_PAD, n_mass)),
-                             method=self.method, refine=False, pad=0)
+                             method=self.method, refine=False, pad=0,
+                             relaxation_filter=self._filter)
+        # a speed that needed the relaxation filter (`complex_modes.relaxation_poles`): the
+        # next ones take it at once (the unfiltered attempt costs up to 30 ARPACK restarts)
+        self._filter = full.filtered or None
         if full.solver == "sparse":
             # ARPACK gives no left vectors: start them as conj(x) (exact for an undamped
             # gyroscopic blade) and converge them by one step at this speed, so that the next

@@ -31,6 +31,7 @@ import scipy.sparse.linalg as spla
 from bladecli.cases.runner import quadratic_model
 from bladecli.deck.convert import to_spec
 from bladecli.deck.load import load_deck
+from bladecli.errors import SolverError
 from bladecli.model.assembly import assemble
 from bladecli.model.nonlinear import NonlinearBlade
 from bladecli.model.quadratic import QuadraticModel, steady_quadratic, straight_quadratic
@@ -357,6 +358,13 @@ def test_proportional_damping_with_relaxation_roots_among_the_modes(elements: in
     qm = straight_quadratic(assemble(damped))
     r = complex_modes(qm, rpm=0.0, count=8)
     assert len(r.modes) == 8
+    if elements > 8:  # ARPACK: without the relaxation filter it does not converge here
+        assert solve_complex(qm, 0.0, 8).filtered
+        with pytest.raises(SolverError, match="did not converge"):
+            solve_complex(qm, 0.0, 8, relaxation_filter=False)
+        # a relaxation point far above the modes asked needs no filter (it costs 1.6x)
+        far = straight_quadratic(assemble(dataclasses.replace(spec, damping_mu=(mu / 30,) * 6)))
+        assert not solve_complex(far, 0.0, 8).filtered
     relaxing = [m for m in r.modes if abs(m.eigenvalue * mu + 1.0) < 1e-3]
     assert not relaxing
     oscillating = [m for m in r.modes if m.eigenvalue.imag > 0.0]
