@@ -16,7 +16,9 @@ overflow warnings would clutter that paragraph, or sit above a result computed f
 
 from __future__ import annotations
 
+import difflib
 import re
+import shlex
 import signal
 import tempfile
 import warnings
@@ -166,6 +168,52 @@ def mutated(draw: st.DrawFn, seed: bytes) -> bytes:
     return data
 
 
+_SHOWN_CHARS = 300
+"""Most characters of one changed piece a failure message quotes."""
+
+
+def _quoted(piece: bytes) -> str:
+    text = repr(piece)
+    if len(text) <= _SHOWN_CHARS:
+        return text
+    return f"{text[:_SHOWN_CHARS]}... ({len(piece)} bytes)"
+
+
+def describe_mutation(name: str, seed: bytes, data: bytes) -> str:
+    """Where ``data`` differs from ``seed``, line by line, for a failure message.
+
+    One entry per changed run of lines (1-based line numbers of the seed), each giving the
+    seed's bytes and the mutation's, so that the mutation can be rebuilt from the message: a
+    number replaced reads ``line 27: b'    EA: 1.0e9           # N\\n' -> b'    EA: 1e400 ...'``.
+
+    Args:
+        name: the seed file's name.
+        seed: the seed file's bytes.
+        data: the mutated bytes.
+
+    Returns:
+        ``"<name>, line 27: <old> -> <new>; ..."``, or ``"<name> unchanged"``.
+    """
+    old, new = _lines(seed), _lines(data)
+    changes = []
+    matcher = difflib.SequenceMatcher(None, old, new, autojunk=False)
+    for tag, i1, i2, j1, j2 in matcher.get_opcodes():
+        if tag == "equal":
+            continue
+        where = f"line {i1 + 1}" if i2 - i1 <= 1 else f"lines {i1 + 1}-{i2}"
+        if tag == "insert":
+            where = f"before line {i1 + 1}"
+        was, now = (_quoted(b"".join(part)) for part in (old[i1:i2], new[j1:j2]))
+        changes.append(f"{where}: {was} -> {now}")
+    return f"{name}, " + "; ".join(changes) if changes else f"{name} unchanged"
+
+
+def _command_line(args: list[str], folder: Path) -> str:
+    """``blade ...`` as a user would type it, the temporary folder written as ``./``."""
+    words = [arg.replace(f"{folder}/", "./").replace(str(folder), ".") for arg in args]
+    return shlex.join(["blade", *words])
+
+
 class HangError(Exception):
     """A command ran longer than `CPU_LIMIT_S` of processor or `WALL_LIMIT_S` of wall time."""
 
@@ -197,7 +245,7 @@ def check_outcome(result: Result, out: Path, what: str) -> None:
     Args:
         result: from CliRunner.invoke.
         out: the command's output folder (or the folder of its output file).
-        what: the command and input, for the failure message.
+        what: the command and the mutation (`describe_mutation`), for the failure message.
     """
     if isinstance(result.exception, HangError):
         raise AssertionError(f"{what}: hangs ({result.exception})")
@@ -232,7 +280,15 @@ class Family:
 runner = CliRunner()
 
 
-def _invoke(args: list[str]) -> Result:
+def _invoke(args: list[str], folder: Path, what: str) -> Result:
+    """Run ``blade args`` and check `check_outcome`'s contract.
+
+    Args:
+        args: the command line after ``blade``.
+        folder: the temporary folder holding the mutated file and the output folder ``out``.
+        what: the mutation (`describe_mutation`); the failure message adds the command line.
+    """
+    what = f"{_command_line(args, folder)} on {what}"
     with warnings.catch_warnings(record=True) as caught, time_limit():
         warnings.simplefilter("always")
         result = runner.invoke(app, args)
@@ -241,7 +297,8 @@ def _invoke(args: list[str]) -> Result:
         for w in caught
         if issubclass(w.category, RuntimeWarning)
     ]
-    assert not noise, (args, "numpy warnings on stderr", noise)
+    assert not noise, (what, "numpy warnings on stderr", noise)
+    check_outcome(result, folder / "out", what)
     return result
 
 
@@ -265,7 +322,7 @@ def _run_deck(seed: Path, data: bytes, folder: Path, command: str) -> None:
             str(out),
         ],
     }[command]
-    check_outcome(_invoke(args), out, f"blade {command} on a mutation of {seed.name}")
+    _invoke(args, folder, describe_mutation(seed.name, seed.read_bytes(), data))
 
 
 def _run_import(kind: str, seed: Path, data: bytes, folder: Path, command: str) -> None:
@@ -279,9 +336,7 @@ def _run_import(kind: str, seed: Path, data: bytes, folder: Path, command: str) 
     args = ["import", kind, str(folder / source), "-o", str(out / "deck.yaml"), *extra]
     if command == "straighten":
         args.append("--straighten")
-    result = _invoke(args)
-    what = f"blade import {kind} on a mutation of {seed.name}"
-    check_outcome(result, out, what)
+    result = _invoke(args, folder, describe_mutation(seed.name, seed.read_bytes(), data))
     if result.exit_code == 0:  # the written deck reads back
         load_deck(out / "deck.yaml")
 
@@ -309,9 +364,8 @@ def patch_args(patch: Path, output: Path) -> list[str]:
 def _run_patch(seed: Path, data: bytes, folder: Path, command: str) -> None:
     patch = folder / seed.name
     patch.write_bytes(data)
-    out = folder / "out"
-    result = _invoke(patch_args(patch, out / "blade.dat"))
-    check_outcome(result, out, f"blade export elastodyn --patch on {seed.name}")
+    args = patch_args(patch, folder / "out" / "blade.dat")
+    _invoke(args, folder, describe_mutation(seed.name, seed.read_bytes(), data))
 
 
 def _importer(kind: str) -> Callable[[Path, bytes, Path, str], None]:
