@@ -5,8 +5,9 @@ with the exact (complex-step) tangent. The undeformed blade is the exact solutio
 the load parameter is Omega^2 itself: a full Newton solve from the nearest known state is tried
 first; when it fails (too many iterations, a growing residual, or a rotation increment beyond
 `MAX_ROTATION_STEP`) the speed step is halved (continuation in Omega^2), at most
-`MAX_HALVINGS` times in a row. A failure ends in a `SolverError` that states the residual and
-the speed reached.
+`MAX_HALVINGS` times in a row, and with at most `MAX_TOTAL_ITERATIONS` Newton iterations over
+all the speed steps of one state. A failure ends in a `SolverError` that states the residual
+and the speed reached. At rest the state is the undeformed blade, whatever the start.
 
 Convergence: the residual ``|r_free|`` (2-norm) below `RTOL` times the centrifugal load on the
 blade ``|F_cf|``, or a step that changes the state by less than `STEP_RTOL` of itself. The
@@ -84,6 +85,14 @@ MAX_TRIALS = 60
 """Newton solves (speed steps tried, converged or not) of one steady state before giving up.
 The shipped decks and the pyBModes reference blades need one; without this bound a blade
 whose steps keep failing and succeeding (a mass of 1e8 kg/m) crawls up in Omega^2 for hours."""
+MAX_TOTAL_ITERATIONS = 200
+"""Newton iterations of one steady state, over all its speed steps (converged or not), before
+giving up. The shipped decks and the pyBModes reference blades take 5 to 9 in one speed step
+(measured, 24 and 20 elements); a blade whose Newton steps keep failing within `MAX_TRIALS`
+crawls through ~45 speed steps and ~400 iterations (measured: decks/coned-hingeless.yaml with
+GAz = 5e14 N at the root, 1e6 times the deck's: shear-rigid, so that a speed step of a few
+per cent already leaves Newton's basin) and a fan plot solves several such states: 10 s at
+24 elements, minutes at 200. 200 iterations is 20 times the largest need measured."""
 CHORD_RATE = 0.3
 """The factorised tangent is kept (chord iterations, one residual each) while every step is
 this fraction or less of the one before; a longer step is replaced by a Newton step from a
@@ -276,10 +285,14 @@ def solve_steady(blade: NonlinearBlade, omega_rad_s: float,
     if (problem := speed_problem(float(omega_rad_s))) is not None:
         raise SolverError(problem)
     target = float(omega_rad_s) ** 2
+    if target == 0.0:
+        # the undeformed blade is the exact solution at rest: no continuation down to it
+        start = guess = tangent = None
     q = np.zeros(blade.n_dof) if start is None else start.q.copy()
     w2 = 0.0 if start is None else float(start.omega_rad_s) ** 2
     if target == w2 and start is not None and guess is None:
         return start
+    iterations = 0
     if guess is not None:
         # the neighbour's tangent lacks the change of the tension's stiffening: with a large
         # relative change of Omega^2 the chord iterations on it crawl, so take a new tangent
@@ -292,9 +305,8 @@ def solve_steady(blade: NonlinearBlade, omega_rad_s: float,
         try:
             q_new, it, res, J = _newton(blade, guess, target, tangent, tol)
             return SteadyState(float(omega_rad_s), q_new, it, res, 1, J)
-        except _NoConvergenceError:
-            pass
-    iterations = 0
+        except _NoConvergenceError as exc:
+            iterations = exc.iterations
     steps = 0
     step = target - w2
     halvings = 0
@@ -303,12 +315,16 @@ def solve_steady(blade: NonlinearBlade, omega_rad_s: float,
     while True:
         trial = target if abs(target - w2) <= abs(step) else w2 + step
         trials += 1
-        if trials > MAX_TRIALS:
+        if trials > MAX_TRIALS or iterations >= MAX_TOTAL_ITERATIONS:
+            spent = (f"in {MAX_TRIALS} speed steps (the limit)" if trials > MAX_TRIALS else
+                     f"within {iterations} Newton iterations over {trials - 1} speed steps "
+                     f"(the limit is {MAX_TOTAL_ITERATIONS} iterations)")
             raise SolverError(
-                f"the steady state of {blade.spec.name!r} did not reach "
-                f"{np.sqrt(target) * 60 / (2 * np.pi):.6g} rpm in {MAX_TRIALS} speed steps (the "
-                f"limit); the last converged state is at {np.sqrt(w2) * 60 / (2 * np.pi):.6g} "
-                "rpm. Check the magnitudes of the deck's values, or use "
+                f"the steady state of {blade.spec.name!r} did not reach {_rpm(target):.6g} rpm "
+                f"{spent}; the last converged state is at {_rpm(w2):.6g} rpm. Newton's steps "
+                "keep failing (too many iterations, or too large a rotation), typically because "
+                "the deck's values are many orders of magnitude apart (a shear or axial "
+                "stiffness far above the bending ones, a huge mass): check them, or use "
                 "physics.steady_state: linear"
             )
         try:
@@ -319,11 +335,11 @@ def solve_steady(blade: NonlinearBlade, omega_rad_s: float,
             if halvings > MAX_HALVINGS:
                 raise SolverError(
                     f"the steady state of {blade.spec.name!r} did not converge at "
-                    f"{np.sqrt(trial) * 60 / (2 * np.pi):.6g} rpm, even with the speed step "
+                    f"{_rpm(trial):.6g} rpm, even with the speed step "
                     f"halved {MAX_HALVINGS} times: {exc.why} (relative residual "
                     f"{exc.residual:.3g} at Newton iteration {exc.iterations}); the last "
-                    f"converged state is at {np.sqrt(w2) * 60 / (2 * np.pi):.6g} rpm of the "
-                    f"{np.sqrt(target) * 60 / (2 * np.pi):.6g} rpm asked for. The blade may buckle "
+                    f"converged state is at {_rpm(w2):.6g} rpm of the "
+                    f"{_rpm(target):.6g} rpm asked for. The blade may buckle "
                     "or deflect more than the model follows: check the precone, prebend, sweep "
                     "and the section stiffnesses (flap EIy, torsion GJ)"
                 ) from None
@@ -337,6 +353,11 @@ def solve_steady(blade: NonlinearBlade, omega_rad_s: float,
         if w2 == target:
             return SteadyState(float(omega_rad_s), q, iterations, last_res, steps, last_J)
         step *= 2.0
+
+
+def _rpm(omega2: float) -> float:
+    """The speed of Omega^2 (rad^2/s^2), rev/min."""
+    return rad_s_to_rpm(float(np.sqrt(omega2)))
 
 
 def undeformed(blade: NonlinearBlade, omega_rad_s: float) -> SteadyState:

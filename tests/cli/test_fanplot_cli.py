@@ -5,16 +5,21 @@ from __future__ import annotations
 import csv
 import io
 import json
+import re
+import time
 from pathlib import Path
 
 import pytest
 from typer.testing import CliRunner
 
 from bladecli.cli import app
+from bladecli.solvers.steady import MAX_ITERATIONS, MAX_TOTAL_ITERATIONS
+from tests.cli.fuzz_helpers import CPU_LIMIT_S, check_outcome, time_limit
 
 ROOT = Path(__file__).resolve().parents[2]
 TM4760 = ROOT / "decks" / "tm4760.yaml"
 PAPER = ROOT / "decks" / "paper-table1.yaml"
+CONED = ROOT / "decks" / "coned-hingeless.yaml"
 
 runner = CliRunner()
 
@@ -119,3 +124,41 @@ def test_bad_deck_exits_2_and_writes_nothing(tmp_path: Path) -> None:
     assert res.exit_code == 2, res.output
     assert "bad.yaml" in res.stderr and "rpm" in res.stderr
     assert not out.exists()
+
+
+def test_a_shear_rigid_coned_blade_ends_with_a_steady_state_error(tmp_path: Path) -> None:
+    """Fuzz finding: decks/coned-hingeless.yaml with the root section's GAz = 5e14 N (1e6 times
+    the deck's). Every speed step of the steady state's continuation fails a few times before
+    it converges (a few per cent of speed already leaves Newton's basin of a shear-rigid
+    blade), so each steady state crawled through ~45 speed steps and ~400 Newton iterations
+    and the fan plot, which solves four of them, took 9 to 13 s of processor time (over the
+    fuzz limit). Now the first state stops at `MAX_TOTAL_ITERATIONS` with a SolverError.
+
+    What must hold: exit 1 with the one-paragraph error and no file (`check_outcome`); the
+    iterations the message reports at most `MAX_TOTAL_ITERATIONS` + `MAX_ITERATIONS` (the
+    budget is checked before each Newton solve, and one solve takes at most `MAX_ITERATIONS`:
+    this is what fails if the crawl returns). Processor time: measured 0.9 s; the bound is the
+    fuzz contract's `CPU_LIMIT_S` (10 s, 20 times the 0.5 s of the unmutated deck's fan plot
+    in-process), also enforced by `time_limit`, so that a crawl that comes back fails in 10 s
+    instead of stalling the suite.
+    """
+    seed = CONED.read_text()
+    text = seed.replace("    GAz: 5.0e8", "    GAz: 5e14", 1)  # the first row: span 0.0
+    assert text != seed
+    deck = tmp_path / "coned-hingeless.yaml"
+    deck.write_text(text)
+    out = tmp_path / "out"
+    args = ["fanplot", str(deck), "--rpm", "0:100:50", "--count", "4", "--no-plot",
+            "--out", str(out)]
+    start = time.process_time()
+    with time_limit():
+        res = runner.invoke(app, args)
+    seconds = time.process_time() - start
+    check_outcome(res, out, "blade fanplot on coned-hingeless.yaml with GAz: 5e14 at span 0")
+    assert res.exit_code == 1, res.output
+    message = " ".join(res.stderr.split())
+    found = re.search(r"did not reach 100 rpm within (\d+) Newton iterations", message)
+    assert found, message
+    assert int(found.group(1)) <= MAX_TOTAL_ITERATIONS + MAX_ITERATIONS, message
+    assert "shear or axial stiffness" in message and "physics.steady_state: linear" in message
+    assert seconds < CPU_LIMIT_S, seconds

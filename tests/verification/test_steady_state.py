@@ -42,7 +42,13 @@ from bladecli.model.assembly import BladeModel, assemble
 from bladecli.model.nonlinear import NonlinearBlade
 from bladecli.model.spec import BladeSpec, SectionTable, uniform_spec
 from bladecli.solvers.eigen import ModesResult, modes
-from bladecli.solvers.steady import SteadyState, modal_model, solve_steady
+from bladecli.solvers.steady import (
+    STEP_ATOL,
+    STEP_RTOL,
+    SteadyState,
+    modal_model,
+    solve_steady,
+)
 from bladecli.units import rad_s_to_rpm
 from bladecli.verification.problems import wright_spec
 
@@ -758,3 +764,23 @@ def test_swept_tip_does_not_twist_an_unconed_blade() -> None:
     x, theta, _ = blade.configuration(state.q[None])
     assert x[0, -1, 1] - blade.X[-1, 1] > 0.0
     assert np.all(theta[0, :, :2] == 0.0) and np.all(x[0, :, 2] == 0.0)
+
+
+def test_at_rest_the_state_is_the_undeformed_blade_from_any_start() -> None:
+    """At Omega = 0 the undeformed blade is the solution (the residual there is round-off):
+    from a state at speed (and a guess from it, as a fan plot passes) the solve starts again
+    from the undeformed blade, one Newton step that settles, instead of continuing down from
+    the deflected state (7 to 8 iterations on decks/coned-hingeless.yaml, and on a shear-rigid
+    mutation of it a crawl of failing speed steps).
+
+    The state: one step from zero of a round-off residual, which settles when the step is at
+    most `STEP_RTOL` of the reference size `STEP_ATOL` times the blade length (or rad).
+    """
+    blade = NonlinearBlade.of(_sign_spec(1e4))
+    moving = solve_steady(blade, W_S)
+    assert moving.iterations > 1 and np.abs(moving.q).max() > 1e-3
+    for guess in (None, 0.5 * moving.q):
+        rest = solve_steady(blade, 0.0, start=moving, guess=guess)
+        assert rest.omega_rad_s == 0.0 and rest.steps == 1 and rest.iterations <= 1
+        bound = STEP_RTOL * STEP_ATOL * max(blade.spec.length, 1.0)
+        assert np.abs(rest.q).max() <= bound, np.abs(rest.q).max()
