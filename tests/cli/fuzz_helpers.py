@@ -7,7 +7,8 @@ a UTF-8 em dash, byte-order marks, YAML anchors and aliases), a deleted line (a 
 duplicated line (a duplicated key), a number replaced by a huge, tiny or malformed one, and a
 value replaced by one of another type.
 
-The contract (:func:`check_outcome`): the command returns within `CPU_LIMIT_S`; it raises no
+The contract (:func:`check_outcome`): the command returns within `CPU_LIMIT_S` (run, as the
+``blade`` console script runs it, with single-threaded BLAS); it raises no
 exception out of the library (CliRunner records one as ``result.exception``); it exits 0, or 1
 (the analysis failed: model or solver) or 2 (bad input) with one ``error:`` paragraph on
 stderr, no traceback, and no file in its output folder; and it issues no RuntimeWarning (numpy's
@@ -30,6 +31,7 @@ from pathlib import Path
 from hypothesis import strategies as st
 from typer.testing import CliRunner, Result
 
+from bladecli.cases.parallel import single_thread_blas
 from bladecli.cli import app
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -38,7 +40,9 @@ DATA = ROOT / "tests" / "data"
 CPU_LIMIT_S = 10.0
 """Most processor time a command may take on one mutated file. The slowest legitimate case is a
 mutated mesh size just under the limit (10 000 elements: about 5 s of `blade modes` here); a
-hang is minutes. Processor time, not wall time, so that a loaded machine does not fail it."""
+hang is minutes. Processor time, not wall time, so that a loaded machine does not fail it; and
+with single-threaded BLAS, since a second thread's spinning counts as processor time and grows
+with the load."""
 
 WALL_LIMIT_S = 120.0
 """Most wall time a command may take on one mutated file (a loaded machine runs slower)."""
@@ -289,7 +293,11 @@ def _invoke(args: list[str], folder: Path, what: str) -> Result:
         what: the mutation (`describe_mutation`); the failure message adds the command line.
     """
     what = f"{_command_line(args, folder)} on {what}"
-    with warnings.catch_warnings(record=True) as caught, time_limit():
+    # single-threaded BLAS, as the `blade` console script runs it (`bladecli.cli.main`): with
+    # two threads on a loaded 2-core machine the spinning of the idle thread doubles or
+    # triples the processor time the limit measures (ARPACK's Ritz vectors of a fan plot of
+    # coned-hingeless.yaml with Jy = 4000 at the tip: 5.2 s instead of 1.6 s)
+    with warnings.catch_warnings(record=True) as caught, time_limit(), single_thread_blas():
         warnings.simplefilter("always")
         result = runner.invoke(app, args)
     noise = [

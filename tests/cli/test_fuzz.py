@@ -33,6 +33,7 @@ from tests.cli.fuzz_helpers import (
     NUMBER,
     SPECIAL_NUMBERS,
     Family,
+    describe_mutation,
     fuzz_one,
 )
 
@@ -43,6 +44,22 @@ LONG_EXAMPLES = int(os.environ.get("BLADECLI_FUZZ_EXAMPLES", "1000"))
 """Examples per family in the slow mode."""
 
 _HEALTH = [HealthCheck.too_slow, HealthCheck.data_too_large]
+
+
+def test_a_failure_message_names_the_mutation() -> None:
+    """Every changed line with its old and new bytes (1-based lines of the seed), enough to
+    rebuild the mutated file from the message alone."""
+    seed = b"a: 1\nb: 2.5e8\nc: 3\n"
+    assert describe_mutation("x.yaml", seed, seed.replace(b"2.5e8", b"1e400")) == (
+        "x.yaml, line 2: b'b: 2.5e8\\n' -> b'b: 1e400\\n'"
+    )
+    assert describe_mutation("x.yaml", seed, b"a: 1\nb: 2.5e8\nb: 2.5e8\nc: 3\n") == (
+        "x.yaml, before line 3: b'' -> b'b: 2.5e8\\n'"
+    )
+    assert describe_mutation("x.yaml", seed, b"a: 1\nb") == (
+        "x.yaml, lines 2-3: b'b: 2.5e8\\nc: 3\\n' -> b'b'"
+    )
+    assert describe_mutation("x.yaml", seed, seed) == "x.yaml unchanged"
 
 
 @pytest.mark.parametrize("family", FAMILIES, ids=lambda f: f.name)
