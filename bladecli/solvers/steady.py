@@ -280,7 +280,9 @@ def solve_steady(blade: NonlinearBlade, omega_rad_s: float,
 
     Raises:
         SolverError: Newton did not converge even with `MAX_HALVINGS` halvings of the speed
-            step; the message gives the speed reached and the residual.
+            step, or the speed was not reached within `MAX_TRIALS` speed steps or
+            `MAX_TOTAL_ITERATIONS` Newton iterations; the message gives the speed reached (and
+            the residual).
     """
     if (problem := speed_problem(float(omega_rad_s))) is not None:
         raise SolverError(problem)
