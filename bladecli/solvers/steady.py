@@ -88,11 +88,13 @@ whose steps keep failing and succeeding (a mass of 1e8 kg/m) crawls up in Omega^
 MAX_TOTAL_ITERATIONS = 200
 """Newton iterations of one steady state, over all its speed steps (converged or not), before
 giving up. The shipped decks and the pyBModes reference blades take 5 to 9 in one speed step
-(measured, 24 and 20 elements); a blade whose Newton steps keep failing within `MAX_TRIALS`
-crawls through ~45 speed steps and ~400 iterations (measured: decks/coned-hingeless.yaml with
-GAz = 5e14 N at the root, 1e6 times the deck's: shear-rigid, so that a speed step of a few
-per cent already leaves Newton's basin) and a fan plot solves several such states: 10 s at
-24 elements, minutes at 200. 200 iterations is 20 times the largest need measured."""
+(measured, 24 and 20 elements, every steady state of the unit and verification tests); a
+blade whose Newton steps keep failing crawls within `MAX_TRIALS` and `MAX_HALVINGS`, and a fan
+plot solves several such states (measured on decks/coned-hingeless.yaml, `--rpm 0:100:50`: with
+GAz = 5e14 N at the root, shear-rigid, a speed step of a few per cent leaves Newton's basin and
+each state took ~45 speed steps and ~400 iterations, 7 to 13 s in all; with EA = 9.2e18 N at
+the tip, 66 Newton solves of 30 iterations, 13 s; minutes at 200 elements). 200 iterations is
+20 times the largest need measured."""
 CHORD_RATE = 0.3
 """The factorised tangent is kept (chord iterations, one residual each) while every step is
 this fraction or less of the one before; a longer step is replaced by a Newton step from a
