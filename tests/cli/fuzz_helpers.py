@@ -7,7 +7,8 @@ a UTF-8 em dash, byte-order marks, YAML anchors and aliases), a deleted line (a 
 duplicated line (a duplicated key), a number replaced by a huge, tiny or malformed one, and a
 value replaced by one of another type.
 
-The contract (:func:`check_outcome`): the command returns within `CPU_LIMIT_S`; it raises no
+The contract (:func:`check_outcome`): the command returns within `CPU_LIMIT_S` (run, as the
+``blade`` console script runs it, with single-threaded BLAS); it raises no
 exception out of the library (CliRunner records one as ``result.exception``); it exits 0, or 1
 (the analysis failed: model or solver) or 2 (bad input) with one ``error:`` paragraph on
 stderr, no traceback, and no file in its output folder; and it issues no RuntimeWarning (numpy's
@@ -16,7 +17,9 @@ overflow warnings would clutter that paragraph, or sit above a result computed f
 
 from __future__ import annotations
 
+import difflib
 import re
+import shlex
 import signal
 import tempfile
 import warnings
@@ -28,6 +31,7 @@ from pathlib import Path
 from hypothesis import strategies as st
 from typer.testing import CliRunner, Result
 
+from bladecli.cases.parallel import single_thread_blas
 from bladecli.cli import app
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -36,7 +40,9 @@ DATA = ROOT / "tests" / "data"
 CPU_LIMIT_S = 10.0
 """Most processor time a command may take on one mutated file. The slowest legitimate case is a
 mutated mesh size just under the limit (10 000 elements: about 5 s of `blade modes` here); a
-hang is minutes. Processor time, not wall time, so that a loaded machine does not fail it."""
+hang is minutes. Processor time, not wall time, so that a loaded machine does not fail it; and
+with single-threaded BLAS, since a second thread's spinning counts as processor time and grows
+with the load."""
 
 WALL_LIMIT_S = 120.0
 """Most wall time a command may take on one mutated file (a loaded machine runs slower)."""
@@ -166,6 +172,52 @@ def mutated(draw: st.DrawFn, seed: bytes) -> bytes:
     return data
 
 
+_SHOWN_CHARS = 300
+"""Most characters of one changed piece a failure message quotes."""
+
+
+def _quoted(piece: bytes) -> str:
+    text = repr(piece)
+    if len(text) <= _SHOWN_CHARS:
+        return text
+    return f"{text[:_SHOWN_CHARS]}... ({len(piece)} bytes)"
+
+
+def describe_mutation(name: str, seed: bytes, data: bytes) -> str:
+    """Where ``data`` differs from ``seed``, line by line, for a failure message.
+
+    One entry per changed run of lines (1-based line numbers of the seed), each giving the
+    seed's bytes and the mutation's, so that the mutation can be rebuilt from the message: a
+    number replaced reads ``line 27: b'    EA: 1.0e9           # N\\n' -> b'    EA: 1e400 ...'``.
+
+    Args:
+        name: the seed file's name.
+        seed: the seed file's bytes.
+        data: the mutated bytes.
+
+    Returns:
+        ``"<name>, line 27: <old> -> <new>; ..."``, or ``"<name> unchanged"``.
+    """
+    old, new = _lines(seed), _lines(data)
+    changes = []
+    matcher = difflib.SequenceMatcher(None, old, new, autojunk=False)
+    for tag, i1, i2, j1, j2 in matcher.get_opcodes():
+        if tag == "equal":
+            continue
+        where = f"line {i1 + 1}" if i2 - i1 <= 1 else f"lines {i1 + 1}-{i2}"
+        if tag == "insert":
+            where = f"before line {i1 + 1}"
+        was, now = (_quoted(b"".join(part)) for part in (old[i1:i2], new[j1:j2]))
+        changes.append(f"{where}: {was} -> {now}")
+    return f"{name}, " + "; ".join(changes) if changes else f"{name} unchanged"
+
+
+def _command_line(args: list[str], folder: Path) -> str:
+    """``blade ...`` as a user would type it, the temporary folder written as ``./``."""
+    words = [arg.replace(f"{folder}/", "./").replace(str(folder), ".") for arg in args]
+    return shlex.join(["blade", *words])
+
+
 class HangError(Exception):
     """A command ran longer than `CPU_LIMIT_S` of processor or `WALL_LIMIT_S` of wall time."""
 
@@ -197,7 +249,7 @@ def check_outcome(result: Result, out: Path, what: str) -> None:
     Args:
         result: from CliRunner.invoke.
         out: the command's output folder (or the folder of its output file).
-        what: the command and input, for the failure message.
+        what: the command and the mutation (`describe_mutation`), for the failure message.
     """
     if isinstance(result.exception, HangError):
         raise AssertionError(f"{what}: hangs ({result.exception})")
@@ -232,8 +284,20 @@ class Family:
 runner = CliRunner()
 
 
-def _invoke(args: list[str]) -> Result:
-    with warnings.catch_warnings(record=True) as caught, time_limit():
+def _invoke(args: list[str], folder: Path, what: str) -> Result:
+    """Run ``blade args`` and check `check_outcome`'s contract.
+
+    Args:
+        args: the command line after ``blade``.
+        folder: the temporary folder holding the mutated file and the output folder ``out``.
+        what: the mutation (`describe_mutation`); the failure message adds the command line.
+    """
+    what = f"{_command_line(args, folder)} on {what}"
+    # single-threaded BLAS, as the `blade` console script runs it (`bladecli.cli.main`): with
+    # two threads on a loaded 2-core machine the spinning of the idle thread doubles or
+    # triples the processor time the limit measures (ARPACK's Ritz vectors of a fan plot of
+    # coned-hingeless.yaml with Jy = 4000 at the tip: 5.2 s instead of 1.6 s)
+    with warnings.catch_warnings(record=True) as caught, time_limit(), single_thread_blas():
         warnings.simplefilter("always")
         result = runner.invoke(app, args)
     noise = [
@@ -241,7 +305,8 @@ def _invoke(args: list[str]) -> Result:
         for w in caught
         if issubclass(w.category, RuntimeWarning)
     ]
-    assert not noise, (args, "numpy warnings on stderr", noise)
+    assert not noise, (what, "numpy warnings on stderr", noise)
+    check_outcome(result, folder / "out", what)
     return result
 
 
@@ -265,7 +330,7 @@ def _run_deck(seed: Path, data: bytes, folder: Path, command: str) -> None:
             str(out),
         ],
     }[command]
-    check_outcome(_invoke(args), out, f"blade {command} on a mutation of {seed.name}")
+    _invoke(args, folder, describe_mutation(seed.name, seed.read_bytes(), data))
 
 
 def _run_import(kind: str, seed: Path, data: bytes, folder: Path, command: str) -> None:
@@ -279,9 +344,7 @@ def _run_import(kind: str, seed: Path, data: bytes, folder: Path, command: str) 
     args = ["import", kind, str(folder / source), "-o", str(out / "deck.yaml"), *extra]
     if command == "straighten":
         args.append("--straighten")
-    result = _invoke(args)
-    what = f"blade import {kind} on a mutation of {seed.name}"
-    check_outcome(result, out, what)
+    result = _invoke(args, folder, describe_mutation(seed.name, seed.read_bytes(), data))
     if result.exit_code == 0:  # the written deck reads back
         load_deck(out / "deck.yaml")
 
@@ -309,9 +372,8 @@ def patch_args(patch: Path, output: Path) -> list[str]:
 def _run_patch(seed: Path, data: bytes, folder: Path, command: str) -> None:
     patch = folder / seed.name
     patch.write_bytes(data)
-    out = folder / "out"
-    result = _invoke(patch_args(patch, out / "blade.dat"))
-    check_outcome(result, out, f"blade export elastodyn --patch on {seed.name}")
+    args = patch_args(patch, folder / "out" / "blade.dat")
+    _invoke(args, folder, describe_mutation(seed.name, seed.read_bytes(), data))
 
 
 def _importer(kind: str) -> Callable[[Path, bytes, Path, str], None]:
