@@ -104,6 +104,10 @@ NREL 5MW and IEA 22 MW decks at 40 elements and the Wright blade at 200: 2e-4 to
 1e-7 -> 2e-10 -> 1e-13 of |s|). A step of size |ds| leaves at most |ds| times this: the polish
 stops once that is below `TARGET_RTOL` |s|."""
 
+DAMPING_SAFETY = 10.0
+"""Margin on the first-order estimate mu_max |ds| of the error the damping products in double
+leave after a Newton step (`_refine`): it was 3.3 times low on NREL 5MW at mu = 1e-3."""
+
 UNFILTERED_RESTARTS = 30
 """ARPACK restarts allowed without the relaxation filter on a model that has relaxation points
 (`solve_complex`): the unfiltered solve converges in 1 to 10 restarts when the points lie
@@ -603,18 +607,21 @@ def _refine(prob: _Problem, s0: complex, x0: np.ndarray, left: bool, iterations:
     steps are solved in double precision: a mixed-precision iterative refinement). Large
     models stop once what a step leaves, |ds| `CONTRACTION_BOUND`, is below `TARGET_RTOL` |s|,
     or when the updates stop contracting (the round-off of the extended residual). With
-    structural damping (mu) the residual's damping products are extended too
-    (`_Problem.residual`; taking them in double for the first step and extended after left
-    4e-10 of |s| on NREL 5MW at mu = 1e-3, where their first-order estimate mu |s| times the
-    step said 1e-11). Small models iterate to the round-off of the extended residual (it costs
-    microseconds).
+    structural damping (mu) the residual's damping products are in double for the first step
+    and in extended precision after it when their rounding matters (`_Problem.residual`): the
+    double rounding of C x is |s| mu times that of K x, whose effect on the eigenvalue is the
+    unpolished error, about the first step |ds|, so it leaves a relative error of about
+    mu_max |ds| (measured on NREL 5MW at mu = 1e-3: 4.3e-10 where this said 1.3e-10); when
+    `DAMPING_SAFETY` times that is above `TARGET_RTOL` the products become extended and one
+    more step at least is taken. Small models iterate to the round-off of the extended
+    residual (it costs microseconds).
     """
     lu = prob.factor(s0)
     v = x0 / np.vdot(x0, x0)
     x, s = x0.copy(), complex(s0)
     previous = np.inf
     thorough = prob.n <= DENSE_MAX_DOF
-    extended_damping = prob.mu_max > 0.0
+    extended_damping = False
     for it in range(iterations):
         # the residual's and the derivative's solves in one call
         products = prob.products(x)
@@ -636,6 +643,9 @@ def _refine(prob: _Problem, s0: complex, x0: np.ndarray, left: bool, iterations:
         if abs(ds) <= 1e-13 * scale:
             break
         if thorough:
+            continue
+        if not extended_damping and DAMPING_SAFETY * prob.mu_max * abs(ds) > TARGET_RTOL:
+            extended_damping = True  # the damping's rounding matters: extended from here on
             continue
         if abs(ds) * CONTRACTION_BOUND <= TARGET_RTOL * scale or (it > 0 and rate >= 0.5):
             break
