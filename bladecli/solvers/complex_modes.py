@@ -251,13 +251,25 @@ class _Problem:
         return p.values(float(s), -float(s) ** 2)
 
     def factor(self, s: complex) -> _Factor | _LowRank:
-        """The LU of Q(s), with the modal damping."""
+        """The LU of Q(s), with the modal damping.
+
+        Raises:
+            SolverError: Q(s) overflows (a deck at the floating-point limit, e.g. a root damper
+                of 1.8e308 N m s/rad: sigma c is infinite).
+        """
+        with np.errstate(over="ignore", invalid="ignore"):
+            values = self.values(s)
+        if not np.all(np.isfinite(values)):
+            raise SolverError(
+                f"s^2 M + s (G + C) + K overflows the floating-point range (about 1.8e308) at "
+                f"s = {complex(s):.4g} 1/s: the deck's damping, stiffness or mass values are too "
+                "large for the complex modes (check root_dampers and physics.structural_damping)")
         if self.dense:
-            Q = self.pattern.csr(self.values(s)).toarray()
+            Q = self.pattern.csr(values).toarray()
             if self.U is not None:
                 Q = Q + s * (self.U @ self.V.T)  # type: ignore[union-attr]
             return _Factor(None, None, Q)
-        base = _Factor(self.pattern, self.values(s))
+        base = _Factor(self.pattern, values)
         if self.U is None:
             return base
         return _LowRank(base, s, self.U, self.V)  # type: ignore[arg-type]

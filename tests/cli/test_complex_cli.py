@@ -113,6 +113,18 @@ def test_bad_damper_deck_exits_2(tmp_path: Path) -> None:
     assert not (tmp_path / "o").exists()
 
 
+def test_a_damper_at_the_floating_point_limit_is_a_solver_error(tmp_path: Path) -> None:
+    # fuzz finding: rz = 1.8e308 made sigma c infinite; blade modes printed modes with
+    # overflow warnings and exit 0
+    bad = tmp_path / "huge.yaml"
+    bad.write_text(DAMPED.read_text().replace("  rz: 400.0", "  rz: 1.7976931348623157e308"))
+    res = runner.invoke(app, ["modes", str(bad), "--no-plot", "--out", str(tmp_path / "o")])
+    assert res.exit_code == 1
+    assert "overflows the floating-point range" in res.output and "root_dampers" in res.output
+    assert "Traceback" not in res.output and "Warning" not in res.output
+    assert not (tmp_path / "o").exists()
+
+
 def test_complex_sensitivity_cli(tmp_path: Path) -> None:
     res = runner.invoke(app, ["sensitivity", str(DAMPED), "--params", "m,c_rz", "--modes", "1L",
                               "--json", "--no-plot", "--out", str(tmp_path)])
