@@ -822,6 +822,16 @@ def solve(
     if Yr is not None:
         Yr = _scale_left(Yr, Xr, M)
     lam[zero] = 0.0
+    if np.count_nonzero(zero) > 1:
+        # rigid modes share the eigenvalue 0: their order came from the round-off of their
+        # unsnapped values (flap first on the Haswell and Zen kernels, lag first on
+        # Sandybridge); order them by kind (flap, lag, torsion, axial) on every machine
+        idx = np.flatnonzero(zero)
+        kind = np.argmax(energy_fractions(Xr[:, idx], M, masks), axis=0)
+        order = idx[np.argsort(kind, kind="stable")]
+        Xr[:, idx] = Xr[:, order]
+        if Yr is not None:
+            Yr[:, idx] = Yr[:, order]
     return EigenSolution(omega2=lam, vectors=Xr, solver=solver, max_imag=max_imag, left=Yr)
 
 

@@ -399,11 +399,11 @@ def test_rigid_modes_at_rest_are_one_kind_each() -> None:
     assert sorted(m.kind for m in rigid) == ["flap", "lag"]
     for m in rigid:
         assert getattr(m.energy, m.kind) >= 1.0 - 1e-12
-    # the order of the two equal (zero) eigenvalues is arbitrary: the normal modes' follows the
-    # round-off of their unsnapped values (it differs between BLAS kernels); the labels agree
-    # as a set there and in order after
-    assert sorted(m.label for m in r.modes[:2]) == sorted(m.label for m in normal.modes[:2])
-    assert [m.label for m in r.modes[2:]] == [m.label for m in normal.modes[2:]]
+    # the two equal (zero) eigenvalues in the order of their kinds, flap first, in both solvers
+    # and on every BLAS kernel (the normal modes' order had followed the round-off of their
+    # unsnapped values: lag first on Sandybridge)
+    assert [m.label for m in r.modes] == [m.label for m in normal.modes]
+    assert [m.kind for m in r.modes[:2]] == ["flap", "lag"]
 
 
 def test_repeated_eigenvalues_are_split_by_kind() -> None:
