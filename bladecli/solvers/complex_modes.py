@@ -260,10 +260,12 @@ class _Problem:
         with np.errstate(over="ignore", invalid="ignore"):
             values = self.values(s)
         if not np.all(np.isfinite(values)):
+            at = f"at s = {complex(s):.4g} 1/s" if np.isfinite(s) else "at the solver's shift"
             raise SolverError(
-                f"s^2 M + s (G + C) + K overflows the floating-point range (about 1.8e308) at "
-                f"s = {complex(s):.4g} 1/s: the deck's damping, stiffness or mass values are too "
-                "large for the complex modes (check root_dampers and physics.structural_damping)")
+                f"s^2 M + s (G + C) + K overflows the floating-point range (about 1.8e308) {at}: "
+                "the deck's values are too large for the complex modes (check the section "
+                "stiffness, mass and inertia, root_dampers and physics.structural_damping for "
+                "values near 1e308)")
         if self.dense:
             Q = self.pattern.csr(values).toarray()
             if self.U is not None:
@@ -396,7 +398,10 @@ def problem_at(qm: QuadraticModel, omega_rad_s: float, modal_count: int,
     model = qm.model
     base, g1, c = qm.pattern
     w = float(omega_rad_s)
-    at_speed = dataclasses.replace(base, k0=base.k0 + w * w * base.k2, k2=w * g1 + c)
+    # values beyond the floating-point range (a deck at its limits: Jx = 1.8e308 makes Omega G1
+    # infinite) are reported by `_Problem.factor` as a SolverError, without numpy warnings
+    with np.errstate(over="ignore", invalid="ignore"):
+        at_speed = dataclasses.replace(base, k0=base.k0 + w * w * base.k2, k2=w * g1 + c)
     U, V = _modal_factors(qm, omega_rad_s, modal_count)
     dense = method == "dense" or (method == "auto" and model.n_dof <= DENSE_MAX_DOF)
     mu_max = max((abs(m) for m in model.spec.damping_mu or ()), default=0.0)

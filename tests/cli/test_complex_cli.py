@@ -113,11 +113,15 @@ def test_bad_damper_deck_exits_2(tmp_path: Path) -> None:
     assert not (tmp_path / "o").exists()
 
 
-def test_a_damper_at_the_floating_point_limit_is_a_solver_error(tmp_path: Path) -> None:
-    # fuzz finding: rz = 1.8e308 made sigma c infinite; blade modes printed modes with
-    # overflow warnings and exit 0
+@pytest.mark.parametrize("old,new", [("  rz: 400.0", "  rz: 1.7976931348623157e308"),
+                                     ("    Jx: 0.08 ", "    Jx: 1.7976931348623157e308 ")])
+def test_values_at_the_floating_point_limit_are_a_solver_error(tmp_path: Path, old: str,
+                                                               new: str) -> None:
+    # fuzz findings: rz = 1.8e308 made sigma c infinite (blade modes printed modes with
+    # overflow warnings and exit 0); Jx = 1.8e308 made Omega G1 infinite (warnings)
     bad = tmp_path / "huge.yaml"
-    bad.write_text(DAMPED.read_text().replace("  rz: 400.0", "  rz: 1.7976931348623157e308"))
+    assert old in DAMPED.read_text()
+    bad.write_text(DAMPED.read_text().replace(old, new))
     res = runner.invoke(app, ["modes", str(bad), "--no-plot", "--out", str(tmp_path / "o")])
     assert res.exit_code == 1
     assert "overflows the floating-point range" in res.output and "root_dampers" in res.output
