@@ -602,15 +602,22 @@ def _rows(
             table.lines[0] if span[0] != 0.0 else table.lines[-1],
             f"BlFract must go from 0 to 1, got {span[0]:g} ... {span[-1]:g}",
         )
-    m = cols["BMassDen"] * factors["AdjBlMs"][0]
-    ei_flap = cols["FlpStff"] * factors["AdjFlSt"][0]
-    ei_edge = cols["EdgStff"] * factors["AdjEdSt"][0]
+    # a product beyond the floating-point range is reported below as the row's error
+    with np.errstate(over="ignore", invalid="ignore"):
+        m = cols["BMassDen"] * factors["AdjBlMs"][0]
+        ei_flap = cols["FlpStff"] * factors["AdjFlSt"][0]
+        ei_edge = cols["EdgStff"] * factors["AdjEdSt"][0]
     rows: list[dict[str, Any]] = []
     comments: dict[Path_, str] = {}
     for k, line in enumerate(table.lines):
-        for name, value in (("BMassDen", m[k]), ("FlpStff", ei_flap[k]), ("EdgStff", ei_edge[k])):
+        for name, factor, value in (("BMassDen", "AdjBlMs", m[k]), ("FlpStff", "AdjFlSt", ei_flap[k]),
+                                    ("EdgStff", "AdjEdSt", ei_edge[k])):
             if not value > 0:
                 raise blade.fail(line, f"{name} x its adjustment factor = {value:g} must be > 0")
+            if not np.isfinite(value):
+                raise blade.fail(line, f"{name} x its adjustment factor {factor} = "
+                                       f"{factors[factor][0]:g} overflows the floating-point "
+                                       "range (about 1.8e308): give a finite product")
         ei = max(float(ei_flap[k]), float(ei_edge[k]))
         shear = SHEAR_RIGIDITY * ei / length**2
         jx = float(m[k]) * (TORSION_RADIUS * length) ** 2

@@ -104,6 +104,12 @@ NREL 5MW and IEA 22 MW decks at 40 elements and the Wright blade at 200: 2e-4 to
 1e-7 -> 2e-10 -> 1e-13 of |s|). A step of size |ds| leaves at most |ds| times this: the polish
 stops once that is below `TARGET_RTOL` |s|."""
 
+SHIFT_RTOL = 1.0e-6
+"""An eigenvalue within this fraction of |sigma| of the shift is not resolved: the shift, set by
+the deck's stiffest terms (`_shift`), lies so far above the modes that every 1/(s - sigma) is
+the same number (EA = 1e300 on the paper's blade: ten "modes" at -3.3e145 1/s, reported as
+0 Hz)."""
+
 DAMPING_SAFETY = 10.0
 """Margin on the first-order estimate mu_max |ds| of the error the damping products in double
 leave after a Newton step (`_refine`): it was 3.3 times low on NREL 5MW at mu = 1e-3."""
@@ -607,7 +613,15 @@ def _separate_clusters(qm: QuadraticModel, s: np.ndarray, X: np.ndarray
             MX = M @ Xc
             A = np.conj(Xc).T @ (w[:, None] * MX)
             B = np.conj(Xc).T @ MX
-            _, C = la.eigh(0.5 * (A + np.conj(A).T), 0.5 * (B + np.conj(B).T))
+            try:
+                _, C = la.eigh(0.5 * (A + np.conj(A).T), 0.5 * (B + np.conj(B).T))
+            except la.LinAlgError as exc:
+                # a "cluster" of eigenvalues at the shift itself (EA = 1e300 on a blade with
+                # EI = 1e6: nothing is resolved in double precision), as the normal modes say
+                raise SolverError(
+                    f"LAPACK failed ({exc}): the complex eigenproblem cannot be solved to "
+                    "working precision; check the magnitudes of the deck's values (lengths, "
+                    "stiffnesses and masses many orders of magnitude apart?)") from None
             X[:, i:j] = Xc @ C
             s[i:j] = np.mean(s[i:j])
             clustered[i:j] = True
@@ -750,6 +764,12 @@ def solve_complex(
         if filtered:
             nu, X = _transformed(prob, sigma, 2 * pad, tol, poles)
     s, X = _select(prob, sigma, nu, X, count, poles)
+    if np.any(np.abs(s - sigma) <= SHIFT_RTOL * abs(sigma)):
+        raise SolverError(
+            f"the complex modes are not resolved in double precision: eigenvalues at the "
+            f"solver's shift {sigma:.4g} 1/s, which the deck's stiffest terms put far above the "
+            "modes; check the magnitudes of the deck's values (lengths, stiffnesses and masses "
+            "many orders of magnitude apart?)")
     s, X, clustered = _separate_clusters(qm, s, X)
     Y = np.zeros_like(X) if left else None
     if refine or left:

@@ -113,18 +113,23 @@ def test_bad_damper_deck_exits_2(tmp_path: Path) -> None:
     assert not (tmp_path / "o").exists()
 
 
-@pytest.mark.parametrize("old,new", [("  rz: 400.0", "  rz: 1.7976931348623157e308"),
-                                     ("    Jx: 0.08 ", "    Jx: 1.7976931348623157e308 ")])
+@pytest.mark.parametrize("old,new,needle", [
+    ("  rz: 400.0", "  rz: 1.7976931348623157e308", "overflows the floating-point range"),
+    ("    Jx: 0.08 ", "    Jx: 1.7976931348623157e308 ", "overflows the floating-point range"),
+    ("    EA: 1.0e10 ", "    EA: 1e300 ", "not resolved in double precision"),
+])
 def test_values_at_the_floating_point_limit_are_a_solver_error(tmp_path: Path, old: str,
-                                                               new: str) -> None:
+                                                               new: str, needle: str) -> None:
     # fuzz findings: rz = 1.8e308 made sigma c infinite (blade modes printed modes with
-    # overflow warnings and exit 0); Jx = 1.8e308 made Omega G1 infinite (warnings)
+    # overflow warnings and exit 0); Jx = 1.8e308 made Omega G1 infinite (warnings); EA = 1e300
+    # put the shift at -3e145 1/s, and ten "modes" at the shift came out as 0 Hz (or LAPACK
+    # failed in the separation of that "cluster": an uncaught LinAlgError)
     bad = tmp_path / "huge.yaml"
     assert old in DAMPED.read_text()
     bad.write_text(DAMPED.read_text().replace(old, new))
     res = runner.invoke(app, ["modes", str(bad), "--no-plot", "--out", str(tmp_path / "o")])
     assert res.exit_code == 1
-    assert "overflows the floating-point range" in res.output and "root_dampers" in res.output
+    assert needle in res.output and "deck's values" in res.output
     assert "Traceback" not in res.output and "Warning" not in res.output
     assert not (tmp_path / "o").exists()
 

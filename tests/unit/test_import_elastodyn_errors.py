@@ -63,6 +63,13 @@ BLADE_CASES = {
         "BlFract = 1.5 must be within [0, 1]",
         "1.500E+00",
     ),
+    # slow fuzz finding: 1e300 x FlpStff was an overflow warning and an infinite stiffness
+    "adjustment_overflow": (
+        "1.0   AdjFlSt",
+        "1e305   AdjFlSt",
+        "FlpStff x its adjustment factor AdjFlSt = 1e+305 overflows the floating-point range",
+        "0.000E+00      2.500E-01",
+    ),
     "negative_mass": (
         "  5.000E-01      2.500E-01      0.000E+00      1.000E+02",
         "  5.000E-01      2.500E-01      0.000E+00     -1.000E+02",
