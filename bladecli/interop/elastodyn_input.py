@@ -610,7 +610,8 @@ def _rows(
     rows: list[dict[str, Any]] = []
     comments: dict[Path_, str] = {}
     for k, line in enumerate(table.lines):
-        for name, factor, value in (("BMassDen", "AdjBlMs", m[k]), ("FlpStff", "AdjFlSt", ei_flap[k]),
+        for name, factor, value in (("BMassDen", "AdjBlMs", m[k]),
+                                    ("FlpStff", "AdjFlSt", ei_flap[k]),
                                     ("EdgStff", "AdjEdSt", ei_edge[k])):
             if not value > 0:
                 raise blade.fail(line, f"{name} x its adjustment factor = {value:g} must be > 0")
