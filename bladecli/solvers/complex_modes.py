@@ -357,15 +357,23 @@ class _Problem:
         return np.asarray(r, dtype=complex)
 
 
+def real_view_apply(apply: Callable[[np.ndarray], np.ndarray], x: np.ndarray) -> np.ndarray:
+    """A real linear map (a sparse product, a real banded solve) applied to complex x (n,) or
+    (n, k) through its real view: the real and imaginary parts side by side as real columns,
+    one call for both and no complex copy of the real matrix (scipy copies a real sparse
+    matrix's values to complex on every product with a complex vector: 0.9 of 1.2 ms at 200
+    elements)."""
+    xs = np.ascontiguousarray(x, dtype=complex)
+    view = xs.view(np.float64)
+    out = np.ascontiguousarray(apply(view.reshape(-1, 2) if xs.ndim == 1 else view))
+    return out.view(complex).ravel() if xs.ndim == 1 else out.view(complex)
+
+
 def _real_product(A: sp.spmatrix, x: np.ndarray) -> np.ndarray:
-    """A x for a real sparse A: a complex x as two real columns (scipy otherwise copies A's
-    values to complex on every product: 0.9 of 1.2 ms at 200 elements)."""
+    """A x for a real sparse A (`real_view_apply` for a complex x)."""
     if not np.iscomplexobj(x):
         return A @ x
-    xs = np.ascontiguousarray(x)
-    if xs.ndim != 1:
-        return A @ xs.real + 1j * (A @ xs.imag)
-    return np.ascontiguousarray(A @ xs.view(np.float64).reshape(-1, 2)).view(complex).ravel()
+    return real_view_apply(A.__matmul__, x)
 
 
 def _shift(qm: QuadraticModel, K: sp.csr_matrix, omega: float) -> float:

@@ -60,6 +60,7 @@ from bladecli.results import ModesResult
 from bladecli.solvers import eigen
 from bladecli.solvers.complex_modes import (
     MODAL_PAD,
+    PAD,
     REAL_RTOL,
     ZERO_RTOL,
     ComplexEigenSolution,
@@ -70,6 +71,7 @@ from bladecli.solvers.complex_modes import (
     _shift,
     modes_of,
     problem_at,
+    real_view_apply,
     solve_complex,
 )
 
@@ -141,20 +143,15 @@ class _Operators:
         self.M = prob.M.copy()
         self.M.eliminate_zeros()
 
-    @staticmethod
-    def _real(A: object, X: np.ndarray) -> np.ndarray:
-        Xv = np.ascontiguousarray(X, dtype=complex).view(float)
-        return np.ascontiguousarray(A(Xv)).view(complex)  # type: ignore[operator]
-
     def mass(self, X: np.ndarray) -> np.ndarray:
-        return self._real(self.M.__matmul__, X)
+        return real_view_apply(self.M.__matmul__, X)
 
     def damping(self, X: np.ndarray, trans: bool) -> np.ndarray:
-        return self._real((self.Bt if trans else self.prob.B).__matmul__, X)
+        return real_view_apply((self.Bt if trans else self.prob.B).__matmul__, X)
 
     def solve(self, F: np.ndarray, trans: bool) -> np.ndarray:
         """Q(sigma)^-1 F (Q(sigma)^-T F with ``trans``)."""
-        return self._real(lambda b: self.lu.solve(b, trans=trans), F)
+        return real_view_apply(lambda b: self.lu.solve(b, trans=trans), F)
 
 
 def _inverse_step(ops: _Operators, X: np.ndarray, s: np.ndarray, trans: bool
@@ -320,23 +317,25 @@ class ComplexSweep:
             sol = self._arpack(qm, float(rpm), omega, count, prepare=self._skip == 0)
         return modes_of(qm, sol, omega)
 
+    def _solve(self, qm: QuadraticModel, omega: float, count: int, pad: int = PAD
+               ) -> ComplexEigenSolution:
+        """`solve_complex`, unrefined. A speed that needed the relaxation filter
+        (`complex_modes.relaxation_poles`) makes the next ones take it at once: the unfiltered
+        attempt costs up to 30 ARPACK restarts."""
+        sol = solve_complex(qm, omega, count, method=self.method, refine=False,
+                            pad=pad, relaxation_filter=self._filter)
+        self._filter = sol.filtered or None
+        return sol
+
     def _arpack(self, qm: QuadraticModel, rpm: float, omega: float, count: int,
                 prepare: bool) -> ComplexEigenSolution:
         """ARPACK at one speed; with ``prepare``, for the modes asked plus the guard band and
         with converged left vectors, to continue from."""
         self.arpack_solves += 1
         if not prepare:
-            sol = solve_complex(qm, omega, count, method=self.method, refine=False,
-                                relaxation_filter=self._filter)
-            self._filter = sol.filtered or None
-            return sol
+            return self._solve(qm, omega, count)
         n_mass = _n_inertial(qm.model.M)
-        full = solve_complex(qm, omega, max(count, min(count + SWEEP_PAD, n_mass)),
-                             method=self.method, refine=False, pad=0,
-                             relaxation_filter=self._filter)
-        # a speed that needed the relaxation filter (`complex_modes.relaxation_poles`): the
-        # next ones take it at once (the unfiltered attempt costs up to 30 ARPACK restarts)
-        self._filter = full.filtered or None
+        full = self._solve(qm, omega, max(count, min(count + SWEEP_PAD, n_mass)), pad=0)
         if full.solver == "sparse":
             # ARPACK gives no left vectors: start them as conj(x) (exact for an undamped
             # gyroscopic blade) and converge them by one step at this speed, so that the next
