@@ -119,7 +119,8 @@ UNFILTERED_RESTARTS = 30
 (`solve_complex`): the unfiltered solve converges in 1 to 10 restarts when the points lie
 beyond the modes asked (the filter would cost 1.6 times as much there: 127 applications of T
 instead of 72 on the Wright blade with mu = 1e-4, whose -1/mu = -1e4 1/s is far above its modes),
-and never when they lie among them; then the filtered solve follows."""
+and mostly never when they lie among them; then, or when the eigenvalues it found include
+relaxation roots, the filtered solve follows."""
 
 POLE_MERGE = 1.3
 """Relaxation accumulation points -1/mu within this factor of each other are filtered as one
@@ -496,6 +497,14 @@ def _filter_value(nu: np.ndarray, sigma: float, poles: tuple[float, ...]) -> np.
     return p
 
 
+def _relaxation_roots(nu: np.ndarray, sigma: float, poles: tuple[float, ...]) -> np.ndarray:
+    """True where nu's eigenvalue s = sigma + 1/nu is a relaxation root of the structural
+    damping: real (`REAL_RTOL`) and within `RELAXATION_RTOL` of a pole (|p(nu)| below it)."""
+    s = sigma + 1.0 / nu
+    real = np.abs(s.imag) <= REAL_RTOL * np.abs(s)
+    return real & (np.abs(_filter_value(nu, sigma, poles)) < RELAXATION_RTOL)
+
+
 def _transformed(prob: _Problem, sigma: float, k: int, tol: float,
                  poles: tuple[float, ...] = (), maxiter: int = eigen.ARPACK_MAXITER
                  ) -> tuple[np.ndarray, np.ndarray]:
@@ -574,7 +583,7 @@ def _select(prob: _Problem, sigma: float, nu: np.ndarray, X: np.ndarray, count: 
     s = np.where(real, s.real, s)
     keep = ~zero & (s.imag >= 0.0)
     if poles:
-        keep &= ~(real & (np.abs(_filter_value(nu[finite], sigma, poles)) < RELAXATION_RTOL))
+        keep &= ~_relaxation_roots(nu[finite], sigma, poles)
     M = prob.M
     md = float(M.diagonal().max()) or 1.0
     kinetic = np.real(np.sum(np.conj(X) * (M @ X), axis=0))
@@ -766,7 +775,10 @@ def solve_complex(
         if relaxation_filter is None:
             try:
                 nu, X = _transformed(prob, sigma, 2 * pad, tol, (), UNFILTERED_RESTARTS)
-                filtered = False
+                # relaxation roots among the eigenvalues found: the pole lies within the
+                # modes' reach, and the modes asked may not all be among them (a fan plot of
+                # the paper's blade at mu = 1e-3 found 8 of its 10 at 380 rpm): filter
+                filtered = bool(np.any(_relaxation_roots(nu, sigma, poles)))
             except SolverError:
                 pass
         if filtered:

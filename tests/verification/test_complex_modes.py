@@ -383,6 +383,19 @@ def test_proportional_damping_with_relaxation_roots_among_the_modes(elements: in
         assert abs(s.imag - expected.imag) <= 10 * EPS * cond * abs(expected.real) + 1e-9 * w[j]
 
 
+def test_relaxation_roots_found_without_the_filter_send_the_solve_to_it() -> None:
+    # the paper's blade with mu = 1e-3 (2e-3 on EIz) at 387 rpm, 30 modes: ARPACK without the
+    # relaxation filter converged there, but with relaxation roots among its eigenvalues; once
+    # dropped, 13 modes were left of the 30 asked (a fan plot then stopped at 380 rpm, "8 of
+    # the 10 modes"). The solve must be redone with the filter and give all 30
+    spec = dataclasses.replace(to_spec(load_deck(DECKS / "paper-table1.yaml")), coriolis=True,
+                               damping_mu=(1e-3,) * 5 + (2e-3,))
+    qm = straight_quadratic(assemble(spec))
+    sol = solve_complex(qm, 387.0 * 2 * np.pi / 60, 30, refine=False, pad=0)
+    assert sol.filtered and len(sol.s) == 30
+    assert not np.any(np.abs(sol.s * 1e-3 + 1.0) < 1e-3)  # no root at -1/mu reported
+
+
 def test_rigid_modes_at_rest_are_one_kind_each() -> None:
     # the articulated blade at rest has two rigid modes (s = 0, a double root each): the flap
     # and the lag hinge rotations. Any combination of the two is an eigenvector; the complex
