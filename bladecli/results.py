@@ -641,6 +641,16 @@ class ErrorEstimate:
         met: whether every requested mode's |estimate| is below ``tol`` (None without tol).
         history: (elements, largest |estimate| of the requested modes) of every mesh tried.
         max_elements: element limit of the refinement (None without tol).
+        error_bound: (count,) bound of every mode's relative frequency error, unsigned:
+            |f - f_exact| / f_exact <= error_bound, discretisation and round-off of the
+            assembled model together (`bladecli.cases.accuracy`); 0 for a rigid mode. None
+            only for estimates made before issue 22 (never by bladecli itself).
+        roundoff_bound: (count,) the round-off part of ``error_bound``
+            (`bladecli.solvers.roundoff`), or None.
+        third_elements: element count of the third mesh of the observed order (the family's
+            coarsest), or None.
+        reference_elements: element count of the mesh the bound of a mode without its own
+            estimate was taken against (the automatic mesh), or None.
     """
 
     elements: tuple[int, int]
@@ -654,16 +664,23 @@ class ErrorEstimate:
     met: bool | None = None
     history: tuple[tuple[int, float], ...] = ()
     max_elements: int | None = None
+    error_bound: np.ndarray | None = None
+    roundoff_bound: np.ndarray | None = None
+    third_elements: int | None = None
+    reference_elements: int | None = None
 
     def __post_init__(self) -> None:
         for name in ("error_estimate", "extrapolated_hz", "mac", "coarse_hz"):
             object.__setattr__(self, name, _frozen(getattr(self, name)))
-        if self.observed_order is not None:
-            object.__setattr__(self, "observed_order", _frozen(self.observed_order))
+        for name in ("observed_order", "error_bound", "roundoff_bound"):
+            if getattr(self, name) is not None:
+                object.__setattr__(self, name, _frozen(getattr(self, name)))
 
     def worst(self, indices: np.ndarray | None = None) -> float:
-        """Largest |estimate| over the modes (or those of ``indices``); inf if one is NaN."""
-        e = self.error_estimate if indices is None else self.error_estimate[indices]
+        """Largest error bound (without bounds: |estimate|) over the modes (or those of
+        ``indices``); inf if one is NaN."""
+        values = self.error_estimate if self.error_bound is None else self.error_bound
+        e = values if indices is None else values[indices]
         if e.size == 0:
             return 0.0
         return float("inf") if np.any(np.isnan(e)) else float(np.max(np.abs(e)))

@@ -23,7 +23,17 @@ from bladecli.model.assembly import BladeModel, Mesh, breakpoints
 from bladecli.model.spec import BladeSpec
 from bladecli.results import ErrorEstimate, ModesResult
 from bladecli.solvers.eigen import modes as solve_modes
-from bladecli.solvers.extrapolate import COARSE_MARGIN, coarsen_mesh, error_estimates, match_modes
+from bladecli.model.automesh import (
+    REFINEMENT,
+    auto_spec,
+    family_base,
+    family_spec,
+    is_auto,
+    refined_base,
+)
+from bladecli.solvers.extrapolate import COARSE_MARGIN, match_modes
+from bladecli.solvers.roundoff import roundoff_bounds
+from bladecli.units import rad_s_to_hz
 from bladecli.solvers.steady import FANPLOT_TOL
 
 MAX_ELEMENTS = 1000
@@ -40,34 +50,151 @@ SAFETY = 1.15
 estimates are themselves estimates, and one more mesh costs more than 15% more elements."""
 
 
-def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: BladeModel
-             ) -> ErrorEstimate:
-    """Error estimate of every mode of ``fine`` (solved on ``model``) from the half mesh.
+ORDER_RANGE = (1.5, 2.7)
+"""Observed orders (three similar meshes) that show the asymptotic regime of the element's
+second order: inside it the signed estimate is given. Measured on the gallery decks' automatic
+meshes: 1.73 to 2.50 for the first ten modes, 1.94 to 2.04 for most."""
 
-    The coarse mesh is solved without the Newton polish (its ~1e-7 is far below any estimate)
-    for ``COARSE_MARGIN`` more modes than ``fine`` has, so that a mode crossing the last one
-    between the meshes finds its partner.
-    """
-    mesh, ratio = coarsen_mesh(spec, model.mesh)
-    if mesh.n_elements == model.mesh.n_elements:
-        n = len(fine.modes)
-        return ErrorEstimate(
-            elements=(fine.elements, fine.elements), error_estimate=np.full(n, np.nan),
-            extrapolated_hz=np.full(n, np.nan), mac=np.zeros(n), coarse_hz=np.full(n, np.nan),
-            notes=(f"the {fine.elements}-element mesh has one element between break points: "
-                   "no coarser nested mesh, no error estimate",))
-    coarse_model, _ = modal_model(spec, rpm, mesh=mesh, steady_tol=COARSE_STEADY_TOL)
-    n_mass = int(np.count_nonzero(np.abs(coarse_model.M).sum(axis=1).A1 > 0.0))
-    count = min(len(fine.modes) + COARSE_MARGIN, n_mass)
+P_BOUND = ORDER_RANGE[0]
+"""The discretisation bound takes the slowest order accepted: |f_C - f_F| / (2^1.5 - 1), 1.64
+times the second-order estimate."""
+
+REFERENCE_FACTOR = 2.0
+"""A mode whose order is not shown on the automatic mesh is bounded on the family of twice its
+base (once)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class _Partners:
+    """The partner of every fine mode on a coarser mesh of the family: omega^2 (NaN without a
+    partner), frequency, MAC, element count."""
+
+    lam: np.ndarray
+    hz: np.ndarray
+    mac: np.ndarray
+    elements: int
+
+
+def _coarse_partners(spec: BladeSpec, rpm: float | None, fine: ModesResult, counts: np.ndarray
+                     ) -> _Partners:
+    """The modes of the row-aligned mesh of ``counts`` matched to those of ``fine``."""
+    coarse_model, _ = modal_model(family_spec(spec, counts), rpm,
+                                  steady_tol=COARSE_STEADY_TOL)
+    count = min(len(fine.modes) + COARSE_MARGIN, coarse_model.n_inertial)
     coarse = solve_modes(coarse_model, rpm=rpm, count=count, refine=False)
-    acc = error_estimates(fine, model, coarse, ratio)
-    inside = rows_inside_elements(spec, model.mesh)
-    if inside:
-        acc = dataclasses.replace(acc, notes=(*acc.notes, (
-            f"{inside} rows of the section table fall inside elements, where the properties "
-            "kink: the convergence is then not a clean second order and the estimate is only "
-            "indicative; --tol (or mesh.align_rows: true) puts element boundaries on the rows")))
-    return acc
+    partner, mac = match_modes(fine, coarse, spec.length)
+    lam = np.array([coarse.modes[p].omega_squared if p >= 0 else np.nan for p in partner])
+    hz = np.array([coarse.modes[p].frequency_hz if p >= 0 else np.nan for p in partner])
+    return _Partners(lam=lam, hz=hz, mac=mac, elements=coarse.elements)
+
+
+def _roundoff(model: BladeModel, fine: ModesResult) -> np.ndarray:
+    X = np.stack([m.shape.ravel()[model.free] for m in fine.modes], axis=1)
+    lam = np.array([m.omega_squared for m in fine.modes])
+    return roundoff_bounds(model.stiffness(fine.omega_rad_s), model.M, X, lam)
+
+
+def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: BladeModel, *,
+             _depth: int = 0) -> ErrorEstimate:
+    """Error estimate and error bound of every mode of ``fine`` (solved on ``model``).
+
+    On a mesh of the automatic family (`bladecli.model.automesh`: rows on element boundaries,
+    every interval's count divisible by 4) the modes are also solved, unpolished, on its half C
+    and quarter T. A mode whose order observed over T, C, F lies in `ORDER_RANGE` gets the
+    signed second-order (Richardson) estimate and the bound |f_C - f_F| / f (2^p_lo - 1) with
+    p_lo the slowest accepted order. Every other mode, and every mode of a mesh outside the
+    family (rows inside elements, counts not divisible by 4), has no signed estimate (NaN) and
+    is bounded against the same mode on the automatic mesh (on twice its base when the
+    automatic mesh is the deck's), by the triangle inequality:
+    |f - f_exact| <= |f - f_ref| + bound(f_ref). The round-off of the assembled matrices
+    (`bladecli.solvers.roundoff`) is added to every bound.
+    """
+    n = len(fine.modes)
+    lam_f = np.array([m.omega_squared for m in fine.modes])
+    f_f = fine.frequencies_hz
+    roundoff = _roundoff(model, fine)
+    est = np.full(n, np.nan)
+    f_ex = np.full(n, np.nan)
+    bound = np.full(n, np.nan)
+    order = np.full(n, np.nan)
+    coarse_hz = np.full(n, np.nan)
+    mac = np.zeros(n)
+    notes: list[str] = []
+    rigid = lam_f == 0.0
+    base = family_base(spec, model.mesh)
+    coarse_elements = third = None
+    if base is not None:
+        C = _coarse_partners(spec, rpm, fine, 2 * base)
+        T = _coarse_partners(spec, rpm, fine, base)
+        coarse_elements, third = C.elements, T.elements
+        coarse_hz, mac = C.hz, C.mac
+        for j in range(n):
+            if rigid[j] or not (np.isfinite(C.lam[j]) and np.isfinite(T.lam[j])):
+                continue
+            if lam_f[j] <= 0.0 or C.lam[j] <= 0.0 or T.lam[j] <= 0.0:
+                continue
+            order[j] = _order([T.lam[j], C.lam[j], lam_f[j]], [1, 2, 4])
+            if not ORDER_RANGE[0] <= order[j] <= ORDER_RANGE[1]:
+                continue
+            lam_ex = lam_f[j] - (C.lam[j] - lam_f[j]) / 3.0
+            est[j] = float(np.sqrt(lam_f[j] / lam_ex) - 1.0)
+            f_ex[j] = rad_s_to_hz(float(np.sqrt(lam_ex)))
+            bound[j] = abs(C.hz[j] / f_f[j] - 1.0) / (2.0**P_BOUND - 1.0) + roundoff[j]
+    est[rigid], f_ex[rigid], bound[rigid] = 0.0, 0.0, 0.0
+    missing = np.flatnonzero(np.isnan(bound))
+    reference = None
+    if missing.size and _depth == 0:
+        if base is not None and is_auto(spec):
+            ref_spec = auto_spec(spec, refined_base(base, REFERENCE_FACTOR))
+        else:
+            ref_spec = auto_spec(spec)
+        if ref_spec.elements > MAX_ELEMENTS:
+            ref_spec = None
+        if ref_spec is not None:
+            ref_model, _ = modal_model(ref_spec, rpm)
+            ref = solve_modes(ref_model, rpm=rpm, count=min(n + COARSE_MARGIN,
+                                                            ref_model.n_inertial))
+            ref_acc = estimate(ref_spec, rpm, ref, ref_model, _depth=1)
+            assert ref_acc.error_bound is not None
+            partner, ref_mac = match_modes(fine, ref, spec.length)
+            reference = ref.elements
+            for j in missing:
+                p = partner[j]
+                if p < 0 or not np.isfinite(ref_acc.error_bound[p]):
+                    continue
+                f_r = ref.modes[p].frequency_hz
+                bound[j] = abs(f_f[j] / f_r - 1.0) + ref_acc.error_bound[p]
+                if base is None:
+                    mac[j] = ref_mac[j]
+    for j in np.flatnonzero(np.isnan(bound)):
+        # no order shown on any mesh tried: the difference to the nearest finer or coarser
+        # mesh, doubled (at least first-order, monotone convergence: not a proven bound)
+        diff = abs(coarse_hz[j] / f_f[j] - 1.0) if np.isfinite(coarse_hz[j]) else np.inf
+        bound[j] = 2.0 * diff + roundoff[j]
+        if _depth == 0:
+            notes.append(f"mode {fine.modes[j].label}: no asymptotic convergence shown on "
+                         "the meshes tried; its error bound assumes monotone convergence of "
+                         "at least first order")
+    if _depth == 0:
+        if base is None:
+            inside = rows_inside_elements(spec, model.mesh)
+            why = (f"{inside} rows of the section table fall inside elements"
+                   if inside else "the mesh's interval counts are not all divisible by 4")
+            notes.append(f"{why}: no signed error estimate on this mesh; every mode is "
+                         f"bounded against the automatic mesh ({reference} elements, rows on "
+                         "element boundaries; mesh: auto)")
+        elif np.any(np.isnan(est) & ~rigid):
+            labels = ", ".join(fine.modes[j].label for j in np.flatnonzero(np.isnan(est) & ~rigid))
+            notes.append(f"modes {labels}: observed order outside {ORDER_RANGE[0]:g}.."
+                         f"{ORDER_RANGE[1]:g} over {third}, {coarse_elements} and "
+                         f"{fine.elements} elements: no signed estimate, bounded against "
+                         f"{reference} elements" if reference else "")
+    return ErrorEstimate(
+        elements=(fine.elements, coarse_elements if coarse_elements is not None else
+                  (reference or fine.elements)),
+        error_estimate=est, extrapolated_hz=f_ex, mac=mac, coarse_hz=coarse_hz,
+        notes=tuple(x for x in notes if x), observed_order=order, error_bound=bound,
+        roundoff_bound=roundoff, third_elements=third, reference_elements=reference)
 
 
 def rows_inside_elements(spec: BladeSpec, mesh: Mesh) -> int:

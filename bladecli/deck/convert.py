@@ -9,6 +9,7 @@ import numpy as np
 from bladecli.deck.schema import Deck, Section
 from bladecli.errors import DeckError
 from bladecli.limits import elements_problem
+from bladecli.model.automesh import auto_spec
 from bladecli.model.spec import BladeSpec, PointMass, SectionTable
 
 JSON_SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
@@ -26,6 +27,7 @@ def to_spec(deck: Deck, *, elements: int | None = None) -> BladeSpec:
     Args:
         deck: a validated deck (SI units, angles in degrees).
         elements: number of 3-node elements, overriding ``deck.mesh.elements``; >= 1.
+            Without either, the automatic mesh (`bladecli.model.automesh.auto_spec`).
 
     Returns:
         The :class:`BladeSpec`: section arrays of shape (n,) and (n, 6, 6) / (n, 2), the
@@ -36,8 +38,9 @@ def to_spec(deck: Deck, *, elements: int | None = None) -> BladeSpec:
         DeckError: ``elements`` is given and is not an integer >= 1, or is above
             `bladecli.limits.MAX_ELEMENTS` (the message states the memory it would need).
     """
+    auto = elements is None and deck.mesh.elements is None
     if elements is None:
-        elements = deck.mesh.elements
+        elements = 20 if deck.mesh.elements is None else deck.mesh.elements
     elif isinstance(elements, bool) or not isinstance(elements, int) or elements < 1:
         raise DeckError(
             f"Invalid number of elements {elements!r} for deck {deck.name!r}: mesh.elements "
@@ -78,7 +81,7 @@ def to_spec(deck: Deck, *, elements: int | None = None) -> BladeSpec:
         )
         for p in deck.masses
     )
-    return BladeSpec(
+    spec = BladeSpec(
         name=deck.name,
         radius=deck.rotor.radius,
         root_radius=deck.rotor.root_radius,
@@ -99,6 +102,7 @@ def to_spec(deck: Deck, *, elements: int | None = None) -> BladeSpec:
         else damping.modal.ratios(),
         align_rows=deck.mesh.align_rows,
     )
+    return auto_spec(spec) if auto else spec
 
 
 def json_schema() -> dict[str, Any]:

@@ -337,15 +337,30 @@ class RootDampers(_RootSix):
 class Mesh(_DeckModel):
     """Discretisation of the blade."""
 
-    elements: Elements = Field(
-        default=20,
+    elements: Elements | None = Field(
+        default=None,
         ge=1,
         description=(
-            "Number of 3-node elements (2*elements + 1 nodes), no unit; element boundaries "
-            f"also fall on every step change of the table and on every point mass; at most "
-            f"{MAX_ELEMENTS} (about {memory(BYTES_PER_ELEMENT)} of memory each)"
+            "Number of 3-node elements (2*elements + 1 nodes), no unit, or `auto`; element "
+            "boundaries also fall on every step change of the table and on every point mass; "
+            f"at most {MAX_ELEMENTS} (about {memory(BYTES_PER_ELEMENT)} of memory each). "
+            "Default `auto` (also `mesh: auto`): element boundaries on every table row, every "
+            "row interval cut into equal elements of at most 1/40 of the span (graded by the "
+            "table's own spacing), so that every mode gets a signed error estimate from the "
+            "nested meshes of half and a quarter of its elements (docs/theory.md, error "
+            "statement). An explicit count is honoured exactly as given"
         ),
     )
+
+    @field_validator("elements", mode="before")
+    @classmethod
+    def _auto_elements(cls, value: object) -> object:
+        return None if value == "auto" else value
+
+    @property
+    def auto(self) -> bool:
+        """Whether the mesh is the automatic one (no explicit element count)."""
+        return self.elements is None
     lumping: Literal["finite-volume", "simpson"] = Field(
         default="finite-volume",
         description=(
@@ -809,7 +824,14 @@ class Deck(_DeckModel):
             "rz), e.g. a lag damper on rz; optional; with one the modes are complex"
         ),
     )
-    mesh: Mesh = Field(default_factory=Mesh, description="Discretisation, no unit; optional")
+    mesh: Mesh = Field(
+        default_factory=Mesh,
+        description="Discretisation, no unit; optional (`auto`, the default, or a table)")
+
+    @field_validator("mesh", mode="before")
+    @classmethod
+    def _auto_mesh(cls, value: object) -> object:
+        return {} if value == "auto" else value
     physics: Physics = Field(
         default_factory=Physics, description="Physics of the model, no unit; optional"
     )

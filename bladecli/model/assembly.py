@@ -120,7 +120,8 @@ def build_mesh(spec: BladeSpec, elements: int | None = None) -> Mesh:
     The requested number of elements is shared among the intervals between break points in
     proportion to their length (largest remainder), at least one per interval; elements are
     uniform inside an interval. With `BladeSpec.align_rows` every interval (every table row is
-    then a break point) gets the same number, ceil(elements / intervals).
+    then a break point) gets the same number, ceil(elements / intervals). With
+    `BladeSpec.mesh_counts` (summing to the requested number) every interval gets its count.
 
     Args:
         spec: the blade.
@@ -135,7 +136,11 @@ def build_mesh(spec: BladeSpec, elements: int | None = None) -> Mesh:
     bp = breakpoints(spec)
     lengths = np.diff(bp)
     n_int = lengths.size
-    if spec.align_rows:
+    if (spec.mesh_counts is not None and len(spec.mesh_counts) == n_int
+            and sum(spec.mesh_counts) == n_req):
+        # the automatic mesh's graded counts (bladecli.model.automesh)
+        counts = np.asarray(spec.mesh_counts, dtype=int)
+    elif spec.align_rows:
         # the same number in every interval: meshes of any count are similar, and the half of
         # an even count is nested in it (`bladecli.solvers.extrapolate.coarsen_mesh`)
         counts = np.full(n_int, -(-n_req // n_int))

@@ -140,6 +140,9 @@ class BladeSpec:
             order (flap, lag, torsion, axial), or None.
         align_rows: element boundaries on every table row (`bladecli.model.assembly.
             breakpoints`), so that the properties are linear inside every element.
+        mesh_counts: element count of every interval between break points (with
+            ``align_rows``), or None: the mesh of ``elements``. Set by the automatic mesh
+            (`bladecli.model.automesh`), whose intervals are graded by their length.
     """
 
     name: str
@@ -160,6 +163,7 @@ class BladeSpec:
     root_dampers: tuple[float, float, float, float, float, float] = (0.0,) * 6
     damping_mu: tuple[float, float, float, float, float, float] | None = None
     modal_damping: tuple[float, float, float, float] | None = None
+    mesh_counts: tuple[int, ...] | None = None
 
     @property
     def damped(self) -> bool:

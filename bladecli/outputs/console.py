@@ -41,7 +41,9 @@ def modes_table(result: ModesResult, extrapolate: bool = False) -> Table:
         table.add_column({"torsion": "tors"}.get(k, k), justify="right", no_wrap=True)
     acc = result.accuracy
     if acc is not None:
-        table.add_column("error", justify="right", no_wrap=True)
+        if acc.error_bound is not None:
+            table.add_column("bound", justify="right", no_wrap=True)
+        table.add_column("estimate", justify="right", no_wrap=True)
         if extrapolate:
             table.add_column("Hz extrap.", justify="right", no_wrap=True)
     for j, m in enumerate(result.modes):
@@ -69,16 +71,31 @@ def _accuracy_cells(acc: ErrorEstimate | None, j: int, extrapolate: bool) -> lis
     if acc is None:
         return []
     est, fx = float(acc.error_estimate[j]), float(acc.extrapolated_hz[j])
-    cells = ["—" if math.isnan(est) else f"{est:+.1e}"]
+    cells = [] if acc.error_bound is None else [_bound_cell(float(acc.error_bound[j]))]
+    cells.append("—" if math.isnan(est) else f"{est:+.1e}")
     if extrapolate:
         cells.append("—" if math.isnan(fx) else f"{fx:.4f}")
     return cells
 
 
+def _bound_cell(bound: float) -> str:
+    return "0" if bound == 0.0 else f"{bound:.1e}"
+
+
 def accuracy_lines(acc: ErrorEstimate) -> list[str]:
-    """What the error column means, the refinement and the notes."""
-    lines = [f"error: estimated relative error of the frequency, signed (f - f_converged) / "
-             f"f_converged, from {acc.elements[0]} and {acc.elements[1]} elements"]
+    """What the error columns mean, the refinement and the notes."""
+    lines = []
+    if acc.error_bound is not None:
+        lines.append("bound: the frequency's relative error is at most this (discretisation "
+                     "and round-off); estimate: the signed error (f - f_exact) / f_exact, "
+                     "where the meshes show second-order convergence, — elsewhere")
+    if acc.third_elements is not None:
+        lines.append(f"estimate from {acc.elements[0]}, {acc.elements[1]} and "
+                     f"{acc.third_elements} elements (observed order checked)")
+    elif acc.error_bound is None:
+        lines.append(f"error: estimated relative error of the frequency, signed (f - "
+                     f"f_converged) / f_converged, from {acc.elements[0]} and "
+                     f"{acc.elements[1]} elements")
     if acc.tol is not None:
         tried = ", ".join(f"{n} ({e:.2g})" for n, e in acc.history)
         lines.append(f"--tol {acc.tol:g} {'met' if acc.met else 'NOT met'}: meshes {tried}")

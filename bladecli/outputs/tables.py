@@ -109,16 +109,27 @@ x^H M x = 1) and phase (deg) of every DOF of every node, one row per mode and no
 
 ERROR_ESTIMATE_MEANING = (
     "relative, signed: (f - f_converged) / f_converged, f_converged by Richardson extrapolation "
-    "(second order) from this mesh and the nested mesh of half its elements")
+    "(second order) from this mesh and the nested mesh of half its elements; given only where "
+    "the order observed over this mesh, its half and its quarter is second order, null "
+    "elsewhere")
 """What ``error_estimate`` means (written into modes.json beside the estimates)."""
+
+ERROR_BOUND_MEANING = (
+    "relative, unsigned: |f - f_exact| / f_exact <= error_bound, discretisation (from the "
+    "nested meshes, or against the automatic mesh) and round-off of the assembled matrices "
+    "(probabilistic, 1 - 1e-6); always given, 0 for a rigid mode")
+"""What ``error_bound`` means (written into modes.json beside the bounds)."""
 
 
 def accuracy_summary(acc: ErrorEstimate) -> dict[str, Any]:
     """The ``accuracy`` block of ``modes.json`` (and of the fan plot and sensitivity files)."""
     doc: dict[str, Any] = {
         "error_estimate": ERROR_ESTIMATE_MEANING,
+        "error_bound": ERROR_BOUND_MEANING,
         "elements": acc.elements[0],
         "coarse_elements": acc.elements[1],
+        "third_elements": acc.third_elements,
+        "reference_elements": acc.reference_elements,
         "tol": acc.tol,
         "met": acc.met,
         "max_elements": acc.max_elements,
@@ -130,6 +141,10 @@ def accuracy_summary(acc: ErrorEstimate) -> dict[str, Any]:
 
 def _estimate(acc: ErrorEstimate | None, j: int) -> float | None:
     return None if acc is None else float(acc.error_estimate[j])
+
+
+def _bound(acc: ErrorEstimate | None, j: int) -> float | None:
+    return None if acc is None or acc.error_bound is None else float(acc.error_bound[j])
 
 
 def steady_summary(steady: SteadyResult) -> dict[str, Any]:
@@ -225,6 +240,7 @@ def modes_document(result: ModesResult, deck: str, *, shapes: bool = True) -> di
         }
         if acc is not None:
             entry["error_estimate"] = _estimate(acc, j)
+            entry["error_bound"] = _bound(acc, j)
             entry["frequency_hz_extrapolated"] = float(acc.extrapolated_hz[j])
             if acc.observed_order is not None:
                 entry["observed_order"] = float(acc.observed_order[j])
@@ -255,7 +271,9 @@ def modes_csv_text(result: ModesResult) -> str:
         extra = [*([f"{m.s.real:.10g}", f"{m.s.imag:.10g}", f"{m.damping_ratio:.8g}"]
                    if complex_modes else []),
                  *(() if acc is None else (_g(acc.error_estimate[j], ".4e"),
-                                           _g(acc.extrapolated_hz[j], ".10g")))]
+                                           _g(acc.extrapolated_hz[j], ".10g"),
+                                           "" if acc.error_bound is None
+                                           else _g(acc.error_bound[j], ".4e")))]
         w.writerow(
             [
                 m.index,
@@ -302,7 +320,8 @@ def modes_texts(result: ModesResult, deck: str) -> dict[str, str]:
     return texts
 
 
-MODES_CSV_ACCURACY: tuple[str, ...] = ("error_estimate", "frequency_hz_extrapolated")
+MODES_CSV_ACCURACY: tuple[str, ...] = ("error_estimate", "frequency_hz_extrapolated",
+                                       "error_bound")
 """Columns appended to ``modes.csv`` when the modes carry error estimates."""
 
 
@@ -325,7 +344,9 @@ def speed_accuracy(results: Sequence[ModesResult]) -> list[dict[str, Any]]:
         acc = r.accuracy
         assert acc is not None
         out.append({"rpm": r.rpm, "error_estimate": ERROR_ESTIMATE_MEANING,
+                    "error_bound": ERROR_BOUND_MEANING,
                     "elements": acc.elements[0], "coarse_elements": acc.elements[1],
                     "modes": {m.label: _estimate(acc, j) for j, m in enumerate(r.modes)},
+                    "bounds": {m.label: _bound(acc, j) for j, m in enumerate(r.modes)},
                     "notes": list(acc.notes)})
     return out
