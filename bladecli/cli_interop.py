@@ -94,6 +94,9 @@ OutDeck = Annotated[
 def import_bmodes(
     bmi: Annotated[Path, typer.Argument(help="BModes main input file (.bmi).", show_default=False)],
     out: OutDeck = None,
+    auto_mesh: Annotated[bool, typer.Option(
+        "--auto-mesh", help="Write mesh: auto (element boundaries on every table row, with "
+        "error estimates) instead of the file's nselt elements.")] = False,
 ) -> None:
     """Convert a BModes blade (main file and its section-property file) to a deck.
 
@@ -103,7 +106,7 @@ def import_bmodes(
 
     try:
         target = _deck_output(bmi, out)
-        converted = bmodes_to_deck(bmi)
+        converted = bmodes_to_deck(bmi, auto_mesh=auto_mesh)
     except BladeError as exc:
         raise _fail(exc) from None
     _write_deck(converted, target, "BModes")
@@ -125,7 +128,9 @@ def import_windio(
             min=0.0, help="Rotor speed written to the deck, rev/min (WindIO has none per blade)."
         ),
     ] = 0.0,
-    elements: Annotated[int, typer.Option(min=1, help="Number of 3-node elements.")] = 20,
+    elements: Annotated[int | None, typer.Option(
+        min=1, help="Number of 3-node elements. Default: mesh: auto (element boundaries on "
+        "every table row).")] = None,
     straighten: Annotated[
         bool,
         typer.Option(
@@ -191,7 +196,9 @@ def import_elastodyn(
         float | None,
         typer.Option(help="Precone of a blade file imported alone, deg (PreCone(1)); default 0."),
     ] = None,
-    elements: Annotated[int, typer.Option(min=1, help="Number of 3-node elements.")] = 20,
+    elements: Annotated[int | None, typer.Option(
+        min=1, help="Number of 3-node elements. Default: mesh: auto (element boundaries on "
+        "every table row).")] = None,
 ) -> None:
     """Convert the blade of an OpenFAST ElastoDyn deck to a deck.
 

@@ -26,6 +26,7 @@ from bladecli.solvers.eigen import modes as solve_modes
 from bladecli.model.automesh import (
     REFINEMENT,
     auto_spec,
+    base_counts,
     family_base,
     family_spec,
     is_auto,
@@ -276,14 +277,17 @@ def observed_order(fine: ModesResult, previous: ModesResult, coarse_elements: in
 def refine_to_tol(spec: BladeSpec, rpm: float | None, count: int, tol: float, *,
                   max_elements: int = MAX_ELEMENTS, labels: Sequence[str] | None = None,
                   method: str = "auto", raise_unmet: bool = False) -> ModesResult:
-    """The modes on the coarsest mesh found whose requested modes' estimates are below tol.
+    """The modes on the coarsest mesh found whose requested modes' error bounds are below tol.
 
-    Starts from the spec's mesh; each next mesh has ``SAFETY`` n sqrt(e / tol) elements (the
-    second-order prediction from the largest estimate e; twice as many when a mode has no
-    estimate), at most ``max_elements``.
+    Every mesh tried is one of the automatic family (`bladecli.model.automesh`: rows on element
+    boundaries, base counts times 4), starting from the automatic mesh (doubled until it has at
+    least the spec's ``elements``); each next base has ``SAFETY`` sqrt(e / tol) times the
+    elements (the second-order prediction from the largest bound e; twice as many when a mode
+    has none), at most ``max_elements``. A bound set by round-off (stiff blades, fine meshes)
+    does not fall with refinement: the limit is then reached and reported.
 
     Args:
-        spec: the blade; its ``elements`` is the first mesh.
+        spec: the blade; its ``elements`` is a lower limit of the first mesh.
         rpm: rotor speed, rev/min (None: the nominal speed).
         count: modes solved.
         tol: relative tolerance on every requested mode's frequency, > 0.
@@ -305,18 +309,18 @@ def refine_to_tol(spec: BladeSpec, rpm: float | None, count: int, tol: float, *,
             f"Invalid element limit of the refinement (--max-elements, mesh.max_elements): "
             f"{problem}."
         )
-    spec = dataclasses.replace(spec, align_rows=True)
-    # every interval between break points gets k elements, k even: the half mesh is nested
-    # and on the rows too
-    intervals = breakpoints(spec).size - 1
-    k = max(2, -(-spec.elements // intervals))
-    k += k % 2
-    n = k * intervals
+    # meshes of the automatic family (bladecli.model.automesh): rows on element boundaries,
+    # the base counts times k (similar meshes for every k), each mesh with its own half and
+    # quarter
+    base0 = base_counts(spec)
+    k = 1
+    while REFINEMENT * base0.sum() * k < spec.elements and \
+            REFINEMENT * base0.sum() * 2 * k <= max_elements:
+        k *= 2
     history: list[tuple[int, float]] = []
     previous: ModesResult | None = None
     while True:
-        result, _ = solve_with_estimate(dataclasses.replace(spec, elements=n), rpm, count,
-                                        method)
+        result, _ = solve_with_estimate(auto_spec(spec, k * base0), rpm, count, method)
         acc = result.accuracy
         assert acc is not None
         wanted = None if labels is None else np.array(
@@ -324,17 +328,15 @@ def refine_to_tol(spec: BladeSpec, rpm: float | None, count: int, tol: float, *,
         worst = acc.worst(wanted)
         history.append((result.elements, worst))
         met = worst <= tol
-        if met or n >= max_elements:
+        if met:
             break
         grow = 2.0 if not math.isfinite(worst) else SAFETY * math.sqrt(worst / tol)
-        previous = result
-        k_next = max(k + 2, math.ceil(k * grow))
-        k = min(k_next + k_next % 2, max(2, max_elements // intervals // 2 * 2))
-        if k * intervals <= n:
+        k_next = min(max(k + 1, math.ceil(k * grow)),
+                     max_elements // (REFINEMENT * int(base0.sum())))
+        if k_next <= k:
             break
-        n = k * intervals
-    order = None if previous is None else observed_order(result, previous, acc.elements[1],
-                                                        spec.length)
+        previous = result
+        k = k_next
     notes = acc.notes
     if not met:
         notes = (*notes, f"--tol {tol:g} not met within {max_elements} elements: "
@@ -346,7 +348,7 @@ def refine_to_tol(spec: BladeSpec, rpm: float | None, count: int, tol: float, *,
                 f"{result.elements} elements, largest error estimate {worst:.3g} "
                 f"(meshes tried: {', '.join(f'{m} ({e:.2g})' for m, e in history)})")
     acc = dataclasses.replace(acc, tol=tol, met=met, history=tuple(history),
-                              max_elements=max_elements, observed_order=order, notes=notes)
+                              max_elements=max_elements, notes=notes)
     return dataclasses.replace(result, accuracy=acc)
 
 
@@ -354,8 +356,8 @@ def tol_deck(deck: Deck, tol: float | None, max_elements: int | None = None, *,
              rpm: float | None = None, count: int = 10, elements: int | None = None
              ) -> tuple[Deck, ErrorEstimate | None]:
     """The deck on the mesh that meets ``tol`` (default ``mesh.tol``) at ``rpm``, for the
-    analyses that take a mesh (fan plot, sensitivity, sweep): ``mesh.elements`` set to the
-    mesh found and ``mesh.align_rows`` on. Without a tolerance the deck as given.
+    analyses that take a mesh (fan plot, sensitivity, sweep): the automatic mesh with
+    ``mesh.refinement`` set to the refinement found. Without a tolerance the deck as given.
 
     Raises:
         ToleranceError: the tolerance is not met within the element limit.
@@ -370,8 +372,10 @@ def tol_deck(deck: Deck, tol: float | None, max_elements: int | None = None, *,
                            max_elements=limit, raise_unmet=True)
     acc = result.accuracy
     assert acc is not None
-    mesh = deck.mesh.model_copy(update={"elements": result.elements, "align_rows": True,
-                                        "tol": None})
+    spec = to_spec(deck, elements=elements)
+    k = max(1, result.elements // (REFINEMENT * int(base_counts(spec).sum())))
+    mesh = deck.mesh.model_copy(update={"elements": None, "refinement": k, "tol": None,
+                                        "align_rows": False})
     return deck.model_copy(update={"mesh": mesh}), acc
 
 
@@ -381,13 +385,17 @@ def speed_estimates(deck: Deck, speeds: Sequence[float], count: int,
     """The modes, with their error estimates, at each of ``speeds`` (a fan plot's end speeds).
 
     Args:
-        deck: the deck; with ``mesh.tol`` the mesh is that of ``mesh_elements`` elements on the
-            rows (the mesh `tol_deck` found), otherwise ``elements`` (or ``mesh.elements``).
+        deck: the deck; with ``mesh.tol`` the mesh is the automatic mesh refined to
+            ``mesh_elements`` elements (the mesh `tol_deck` found), otherwise ``elements`` (or
+            ``mesh.elements``).
     """
     from bladecli.deck.convert import to_spec
 
     if deck.mesh.tol is not None:
-        spec = dataclasses.replace(to_spec(deck, elements=mesh_elements), align_rows=True)
+        spec = to_spec(deck)
+        base = base_counts(spec)
+        k = max(1, (mesh_elements or 0) // (REFINEMENT * int(base.sum())))
+        spec = auto_spec(spec, k * base)
     else:
         spec = to_spec(deck, elements=elements)
     return tuple(solve_with_estimate(spec, float(r), count)[0] for r in speeds)

@@ -9,7 +9,7 @@ import numpy as np
 from bladecli.deck.schema import Deck, Section
 from bladecli.errors import DeckError
 from bladecli.limits import elements_problem
-from bladecli.model.automesh import auto_spec
+from bladecli.model.automesh import auto_spec, base_counts
 from bladecli.model.spec import BladeSpec, PointMass, SectionTable
 
 JSON_SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
@@ -102,7 +102,9 @@ def to_spec(deck: Deck, *, elements: int | None = None) -> BladeSpec:
         else damping.modal.ratios(),
         align_rows=deck.mesh.align_rows,
     )
-    return auto_spec(spec) if auto else spec
+    if not auto:
+        return spec
+    return auto_spec(spec, deck.mesh.refinement * base_counts(spec))
 
 
 def json_schema() -> dict[str, Any]:

@@ -352,6 +352,16 @@ class Mesh(_DeckModel):
         ),
     )
 
+    refinement: Elements = Field(
+        default=1,
+        ge=1,
+        description=(
+            "Refinement of the automatic mesh, no unit: every base interval count multiplied by "
+            "this (similar meshes, each with its own half and quarter); ignored with an "
+            "explicit `elements`; set by `tol`; default 1"
+        ),
+    )
+
     @field_validator("elements", mode="before")
     @classmethod
     def _auto_elements(cls, value: object) -> object:

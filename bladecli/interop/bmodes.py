@@ -447,11 +447,13 @@ def _check_sections(sec: SectionFile) -> None:
 # a value such as 1e300 times its multiplier overflows: the deck validation of build_deck
 # refuses the result, naming the field, and numpy's warnings would only clutter that message
 @np.errstate(over="ignore", invalid="ignore", divide="ignore")
-def bmodes_to_deck(path: str | Path) -> ConvertedDeck:
+def bmodes_to_deck(path: str | Path, *, auto_mesh: bool = False) -> ConvertedDeck:
     """Convert a BModes blade (main file and section-property file) to a deck.
 
     Args:
         path: the BModes main file (``.bmi``).
+        auto_mesh: write ``mesh: auto`` (element boundaries on every table row) instead of
+            the file's ``nselt`` elements.
 
     Returns:
         The validated deck, its commented YAML text and the list of conversions made.
@@ -625,7 +627,7 @@ def bmodes_to_deck(path: str | Path) -> ConvertedDeck:
             "pitch": -_get_float(main, "bl_thp"),
             "precone": precone,
         },
-        "mesh": {"elements": nselt},
+        "mesh": "auto" if auto_mesh else {"elements": nselt},
         "sections": rows,
     }
     if masses:
@@ -639,9 +641,12 @@ def bmodes_to_deck(path: str | Path) -> ConvertedDeck:
             ("rotor", "root"): f"hub_conn = {hub_conn}, line {at('hub_conn')}",
             ("rotor", "pitch"): f"-bl_thp, line {at('bl_thp')}",
             ("rotor", "precone"): f"precone, line {at('precone')}",
-            ("mesh", "elements"): f"nselt, line {at('nselt')} (el_loc spacing not kept)",
         }
     )
+    if auto_mesh:
+        comments[("mesh",)] = f"--auto-mesh: instead of nselt = {nselt}, line {at('nselt')}"
+    else:
+        comments[("mesh", "elements")] = f"nselt, line {at('nselt')} (el_loc spacing not kept)"
     notes = [
         f"rotor speed = rot_rpm x rpm_mult = {rot_rpm:g} x {rpm_mult:g} = {rpm:g} rpm",
         f"precone = {precone:g} deg, same sign as BModes' (and ElastoDyn's PreCone): positive "
@@ -657,8 +662,10 @@ def bmodes_to_deck(path: str | Path) -> ConvertedDeck:
         f"Euler-Bernoulli source: GAy = GAz = {SHEAR_RIGIDITY:.0e} max(EIy, EIz, GJ) / L^2 "
         "(rigid in shear)",
         "scaling factors (sec_mass_mult ... tc_offst_mult) applied to every station",
-        f"mesh: nselt = {nselt} elements; bladecli spaces them uniformly between table "
-        "steps, the el_loc positions are not kept",
+        (f"mesh: auto (--auto-mesh; element boundaries on every table row), not nselt = "
+         f"{nselt}" if auto_mesh else
+         f"mesh: nselt = {nselt} elements; bladecli spaces them uniformly between table "
+         "steps, the el_loc positions are not kept"),
         "BModes output controls (Echo, modepr, TabDelim, mid_node_tw) are not part of the deck",
         *mass_notes,
     ]

@@ -458,7 +458,7 @@ def elastodyn_to_deck(
     hub_radius: float | None = None,
     rpm: float | None = None,
     precone: float | None = None,
-    elements: int = 20,
+    elements: int | None = None,
 ) -> ConvertedDeck:
     """Convert the blade of an ElastoDyn deck to a bladecli deck.
 
@@ -535,11 +535,16 @@ def elastodyn_to_deck(
             "pitch": 0.0,
             "precone": rotor.precone_deg,
         },
-        "mesh": {"elements": int(elements)},
+        "mesh": "auto" if elements is None else {"elements": int(elements)},
         "sections": rows,
     }
     comments[("rotor", "root")] = "ElastoDyn blades are cantilevered at the hub"
-    comments[("mesh", "elements")] = "from --elements (ElastoDyn's BldNodes is not a mesh size)"
+    if elements is None:
+        comments[("mesh",)] = ("element boundaries on every table row (ElastoDyn's BldNodes is "
+                               "not a mesh size)")
+    else:
+        comments[("mesh", "elements")] = ("from --elements (ElastoDyn's BldNodes is not a mesh "
+                                          "size)")
     if rotor.tip_mass > 0:
         data["masses"] = [{"span": 1.0, "m": rotor.tip_mass}]
         comments[("masses", 0)] = "TipMass(1), a point mass without inertia at the tip"
@@ -551,7 +556,9 @@ def elastodyn_to_deck(
         *rotor.notes,
         *_property_notes(table, factors, length),
         *_tuners_and_damping(blade),
-        f"mesh: {elements} elements (--elements), uniform between table steps",
+        ("mesh: auto (element boundaries on every table row, error estimates from its nested "
+         "meshes)" if elements is None
+         else f"mesh: {elements} elements (--elements), uniform between table steps"),
     ]
     if rotor.tip_mass > 0:
         notes.append(f"TipMass(1) = {rotor.tip_mass:g} kg: a point mass at the tip, no inertia")

@@ -703,7 +703,7 @@ def windio_to_deck(
     *,
     blade: str | None = None,
     rpm: float = 0.0,
-    elements: int = 20,
+    elements: int | None = None,
     straighten: bool = False,
 ) -> ConvertedDeck:
     """Convert the blade of a WindIO turbine file to a deck.
@@ -833,7 +833,7 @@ def windio_to_deck(
         "name": str(src.data.get("name", Path(path).stem)) + f" ({name})",
         "description": f"Imported from WindIO file {Path(path).name}, component {name}.",
         "rotor": rotor,
-        "mesh": {"elements": int(elements)},
+        "mesh": "auto" if elements is None else {"elements": int(elements)},
         "sections": rows,
     }
     comments[("rotor", "radius")] = (

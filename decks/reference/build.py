@@ -64,7 +64,7 @@ GALLERY: tuple[GalleryDeck, ...] = (
         "NREL 5MW reference turbine blade (land-based, ElastoDyn deck)",
         "elastodyn",
         f"{ED}/nrel5mw_land/NRELOffshrBsline5MW_Onshore_ElastoDyn.dat",
-        {"elements": 20},
+        {},
         (
             "Turbine: NREL 5MW reference turbine (Jonkman, Butterfield, Musial, Scott 2009, "
             "NREL/TP-500-38060).",
@@ -79,7 +79,7 @@ GALLERY: tuple[GalleryDeck, ...] = (
         "NREL 5MW reference turbine blade (land-based, BModes deck)",
         "bmodes",
         f"{BM}/01_nrel5mw_land_blade.bmi",
-        {},
+        {"auto_mesh": True},
         (
             "Turbine: NREL 5MW reference turbine (Jonkman, Butterfield, Musial, Scott 2009, "
             "NREL/TP-500-38060); the same blade as nrel5mw.yaml through its BModes deck, which "
@@ -96,7 +96,7 @@ GALLERY: tuple[GalleryDeck, ...] = (
         "IEA-3.4-130-RWT blade (land-based, ElastoDyn deck)",
         "elastodyn",
         f"{ED}/iea34_land/IEA-3.4-130-RWT_ElastoDyn.dat",
-        {"elements": 20},
+        {},
         (
             "Turbine: IEA Wind Task 37 3.4 MW land-based reference turbine IEA-3.4-130-RWT "
             "(Bortolotti et al. 2019, NREL/TP-5000-73492).",
@@ -111,7 +111,7 @@ GALLERY: tuple[GalleryDeck, ...] = (
         "IEA-10.0-198-RWT blade (monopile, BModes deck)",
         "bmodes",
         f"{BM}/04_iea10_monopile_blade.bmi",
-        {},
+        {"auto_mesh": True},
         (
             "Turbine: IEA Wind Task 37 10 MW offshore reference turbine IEA-10.0-198-RWT "
             "(Bortolotti et al. 2019).",
@@ -126,7 +126,7 @@ GALLERY: tuple[GalleryDeck, ...] = (
         "IEA-15-240-RWT blade (windIO 2.1.1 file)",
         "windio",
         "tests/data/windio/reference/IEA-15-240-RWT.yaml",
-        {"rpm": 7.55, "elements": 20},
+        {"rpm": 7.55},
         (
             "Turbine: IEA Wind Task 37 15 MW offshore reference turbine IEA-15-240-RWT "
             "(Gaertner et al. 2020, NREL/TP-5000-75698).",
@@ -142,7 +142,7 @@ GALLERY: tuple[GalleryDeck, ...] = (
         "IEA-22-280-RWT blade (monopile, BModes deck)",
         "bmodes",
         f"{BM}/06_iea22_monopile_blade.bmi",
-        {},
+        {"auto_mesh": True},
         (
             "Turbine: IEA Wind Task 55 22 MW offshore reference turbine IEA-22-280-RWT "
             "(Zahle et al. 2024).",
@@ -157,7 +157,8 @@ GALLERY: tuple[GalleryDeck, ...] = (
 
 def command(entry: GalleryDeck) -> str:
     """The ``blade import`` command line equivalent to the conversion."""
-    flags = " ".join(f"--{k.replace('_', '-')} {v:g}" for k, v in entry.options.items())
+    flags = " ".join(f"--{k.replace('_', '-')}" + ("" if v is True else f" {v:g}")
+                     for k, v in entry.options.items())
     return (
         f"blade import {entry.importer} {entry.source}"
         + (f" {flags}" if flags else "")

@@ -7,9 +7,9 @@
 #   tests/data/windio/reference/. Rotor speed 7.55 rpm: the RotSpeed of the turbine's ElastoDyn
 #   deck (windIO gives no blade speed).
 # Licence: Apache License 2.0 (tests/data/windio/reference/LICENSE, README.md).
-# Converted by: blade import windio tests/data/windio/reference/IEA-15-240-RWT.yaml --rpm 7.55
-#   --elements 20 -o decks/reference/iea15.yaml; then `name` set by decks/reference/build.py,
-#   which rebuilds this file.
+# Converted by: blade import windio tests/data/windio/reference/IEA-15-240-RWT.yaml --rpm 7.55 -o
+#   decks/reference/iea15.yaml; then `name` set by decks/reference/build.py, which rebuilds this
+#   file.
 #
 # bladecli deck imported from WindIO file IEA-15-240-RWT.yaml (component blade)
 # by `blade import windio`.
@@ -37,7 +37,7 @@
 #   - root_radius = hub diameter / 2 = 3.97 m
 #   - precone = -cone_angle = -4 deg: windIO's cone_angle is positive away from the tower, the
 #     deck's precone positive toward the angular velocity (downwind); upwind rotor
-#   - rotor speed 7.55 rpm from the command line; root cantilevered; 20 elements
+#   - rotor speed 7.55 rpm from the command line; root cantilevered; None elements
 #
 # Units: SI (m, kg, N, s), angles in degrees, rotor speed in rev/min.
 #
@@ -51,8 +51,7 @@ rotor:
   root: "hingeless"           # wind-turbine blade: cantilevered at the hub
   pitch: 0.0
   precone: -4.0               # -components.hub.cone_angle
-mesh:
-  elements: 20
+mesh: "auto"
 sections:
   - span: 0.0                 # grid 0; axis x, y, z = 0, 0, 0 m
     m: 3127.4021155424143

@@ -7,7 +7,7 @@
 #   824f8d6), copied in tests/data/elastodyn/reference/iea34_land/.
 # Licence: Apache License 2.0 (tests/data/elastodyn/reference/LICENSE, README.md).
 # Converted by: blade import elastodyn
-#   tests/data/elastodyn/reference/iea34_land/IEA-3.4-130-RWT_ElastoDyn.dat --elements 20 -o
+#   tests/data/elastodyn/reference/iea34_land/IEA-3.4-130-RWT_ElastoDyn.dat -o
 #   decks/reference/iea34.yaml; then `name` set by decks/reference/build.py, which rebuilds this
 #   file.
 #
@@ -37,7 +37,7 @@
 #   - structural damping BldFlDmp(1) = 3, BldFlDmp(2) = 3, BldEdDmp(1) = 3 (% of critical, per
 #     ElastoDyn mode): kept here as data; the deck has no damping field yet and the normal modes
 #     are undamped
-#   - mesh: 20 elements (--elements), uniform between table steps
+#   - mesh: auto (element boundaries on every table row, error estimates from its nested meshes)
 #
 # Units: SI (m, kg, N, s), angles in degrees, rotor speed in rev/min.
 #
@@ -51,8 +51,7 @@ rotor:
   root: "hingeless"           # ElastoDyn blades are cantilevered at the hub
   pitch: 0.0
   precone: -3.0               # PreCone(1), IEA-3.4-130-RWT_ElastoDyn.dat line 47
-mesh:
-  elements: 20                # from --elements (ElastoDyn's BldNodes is not a mesh size)
+mesh: "auto"                  # element boundaries on every table row (ElastoDyn's BldNodes is not a mesh size)
 sections:
   - span: 0.0                 # IEA-3.4-130-RWT_Blade.dat line 17
     m: 983.9941147335338

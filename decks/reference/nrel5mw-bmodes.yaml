@@ -8,9 +8,9 @@
 #   pybmodes/_examples/sample_inputs/reference_turbines/01_nrel5mw_land_blade.bmi and
 #   _sec_props.dat; copied in tests/data/bmodes/reference/.
 # Licence: Apache License 2.0 (tests/data/bmodes/reference/LICENSE, README.md).
-# Converted by: blade import bmodes tests/data/bmodes/reference/01_nrel5mw_land_blade.bmi -o
-#   decks/reference/nrel5mw-bmodes.yaml; then `name` set by decks/reference/build.py, which
-#   rebuilds this file.
+# Converted by: blade import bmodes tests/data/bmodes/reference/01_nrel5mw_land_blade.bmi
+#   --auto-mesh -o decks/reference/nrel5mw-bmodes.yaml; then `name` set by
+#   decks/reference/build.py, which rebuilds this file.
 #
 # bladecli deck imported from BModes main file 01_nrel5mw_land_blade.bmi
 # (section properties 01_nrel5mw_land_blade_sec_props.dat) by `blade import bmodes`.
@@ -28,8 +28,7 @@
 #   - Jy = flp_iner, Jz = edge_iner, Jx = flp_iner + edge_iner (about the reference axis)
 #   - Euler-Bernoulli source: GAy = GAz = 1e+06 max(EIy, EIz, GJ) / L^2 (rigid in shear)
 #   - scaling factors (sec_mass_mult ... tc_offst_mult) applied to every station
-#   - mesh: nselt = 20 elements; bladecli spaces them uniformly between table steps, the el_loc
-#     positions are not kept
+#   - mesh: auto (--auto-mesh; element boundaries on every table row), not nselt = 20
 #   - BModes output controls (Echo, modepr, TabDelim, mid_node_tw) are not part of the deck
 #
 # Units: SI (m, kg, N, s), angles in degrees, rotor speed in rev/min.
@@ -44,8 +43,7 @@ rotor:
   root: "hingeless"           # hub_conn = 1, line 13
   pitch: 0.0                  # -bl_thp, line 12
   precone: -2.5               # precone, line 11
-mesh:
-  elements: 20                # nselt, line 46 (el_loc spacing not kept)
+mesh: "auto"                  # --auto-mesh: instead of nselt = 20, line 46
 sections:
   - span: 0.0                 # 01_nrel5mw_land_blade_sec_props.dat line 6
     m: 678.93

@@ -8,9 +8,9 @@
 #   tests/data/elastodyn/reference/nrel5mw_land/.
 # Licence: Apache License 2.0 (tests/data/elastodyn/reference/LICENSE, README.md).
 # Converted by: blade import elastodyn
-#   tests/data/elastodyn/reference/nrel5mw_land/NRELOffshrBsline5MW_Onshore_ElastoDyn.dat
-#   --elements 20 -o decks/reference/nrel5mw.yaml; then `name` set by decks/reference/build.py,
-#   which rebuilds this file.
+#   tests/data/elastodyn/reference/nrel5mw_land/NRELOffshrBsline5MW_Onshore_ElastoDyn.dat -o
+#   decks/reference/nrel5mw.yaml; then `name` set by decks/reference/build.py, which rebuilds this
+#   file.
 #
 # bladecli deck imported by `blade import elastodyn` from
 # ElastoDyn main file NRELOffshrBsline5MW_Onshore_ElastoDyn.dat,
@@ -36,7 +36,7 @@
 #   - structural damping BldFlDmp(1) = 0.477465, BldFlDmp(2) = 0.477465, BldEdDmp(1) = 0.477465 (%
 #     of critical, per ElastoDyn mode): kept here as data; the deck has no damping field yet and
 #     the normal modes are undamped
-#   - mesh: 20 elements (--elements), uniform between table steps
+#   - mesh: auto (element boundaries on every table row, error estimates from its nested meshes)
 #
 # Units: SI (m, kg, N, s), angles in degrees, rotor speed in rev/min.
 #
@@ -50,8 +50,7 @@ rotor:
   root: "hingeless"           # ElastoDyn blades are cantilevered at the hub
   pitch: 0.0
   precone: -2.5               # PreCone(1), NRELOffshrBsline5MW_Onshore_ElastoDyn.dat line 48
-mesh:
-  elements: 20                # from --elements (ElastoDyn's BldNodes is not a mesh size)
+mesh: "auto"                  # element boundaries on every table row (ElastoDyn's BldNodes is not a mesh size)
 sections:
   - span: 0.0                 # NRELOffshrBsline5MW_Blade.dat line 17
     m: 709.7314916

@@ -74,9 +74,13 @@ def test_run_modes_cases_carry_the_error_estimate_unless_told_not_to(tmp_path: P
     res = runner.invoke(app, ["run", str(deck), "--out", str(tmp_path / "o")])
     assert res.exit_code == 0, res.output
     a, b = (json.loads((tmp_path / "o" / c / "modes.json").read_text()) for c in "ab")
-    assert all(isinstance(m["error_estimate"], float) for m in a["modes"])
-    assert (a["accuracy"]["elements"], a["accuracy"]["coarse_elements"]) == (6, 3)
-    assert all(m.get("error_estimate") is None for m in b["modes"])
+    # 6 elements is not a mesh of the automatic family (6 is not divisible by 4): no signed
+    # estimate, every mode bounded against the automatic mesh (40 elements)
+    assert all(isinstance(m["error_bound"], float) and m["error_bound"] > 0 for m in a["modes"])
+    assert all(m["error_estimate"] is None for m in a["modes"])
+    assert (a["accuracy"]["elements"], a["accuracy"]["reference_elements"]) == (6, 40)
+    assert all(m.get("error_estimate") is None and m.get("error_bound") is None
+               for m in b["modes"])
 
 
 def test_run_gate_fails_exit_1(tmp_path: Path) -> None:

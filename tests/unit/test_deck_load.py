@@ -158,7 +158,7 @@ def test_defaults(tmp_path: Path) -> None:
     deck = load_deck(write(tmp_path, "a.toml", VALID_TOML))
     row = deck.sections[0]
     assert deck.schema_version == 1
-    assert deck.mesh.elements == 20
+    assert deck.mesh.elements is None and deck.mesh.auto  # mesh: auto
     assert deck.root_springs is None
     assert deck.masses == ()
     assert deck.rotor.pitch == 0.0

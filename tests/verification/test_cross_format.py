@@ -85,7 +85,7 @@ def _bmodes(tmp_path: Path, stem: str, mass_mult: float) -> Deck:
         text.replace("1.0       sec_mass_mult:", f"{mass_mult!r:<10}sec_mass_mult:"),
         encoding="utf-8",
     )
-    return bmodes_to_deck(bmi).deck
+    return bmodes_to_deck(bmi, auto_mesh=True).deck
 
 
 def _rounding_bound(turbine: str) -> float:
@@ -151,8 +151,10 @@ def test_windio_and_elastodyn_iea15_differ_by_their_data() -> None:
         assert 0.98 < ratio < 0.985  # about 2% below
     ed = run_modes(elastodyn_to_deck(ED / folder / main).deck, count=6)
     wi = run_modes(windio_to_deck(WI, rpm=7.55).deck, count=6)
-    # regression snapshot (not a reference): the measured ratios at 20 elements, deck rotor
-    snapshot = {"1F": -0.0562, "1L": -0.0449, "2F": -0.0758}
+    # regression snapshot (not a reference): the measured ratios on the decks' automatic meshes
+    # (196 and 292 elements, error bounds below 4e-5 on both), deck rotor; at 20 uniform
+    # elements they were -0.0562, -0.0449, -0.0758
+    snapshot = {"1F": -0.0563, "1L": -0.0447, "2F": -0.0758}
     for label, change in snapshot.items():
         ratio = wi.by_label(label).frequency_hz / ed.by_label(label).frequency_hz - 1.0
         assert ratio == pytest.approx(change, abs=1e-4), label

@@ -24,7 +24,7 @@ from bladecli.cases.accuracy import refine_to_tol, solve_with_estimate
 from bladecli.model.assembly import assemble
 from bladecli.model.spec import SectionTable, uniform_spec
 from bladecli.solvers.eigen import modes
-from bladecli.solvers.extrapolate import coarsen_mesh, match_modes
+from bladecli.solvers.extrapolate import coarsen_mesh, extrapolated_modes, match_modes
 from bladecli.units import rad_s_to_rpm
 from bladecli.verification.hermite import hermite_flap_frequencies
 
@@ -48,21 +48,36 @@ def wright_truth() -> dict[str, float]:
 
 
 def _ratios(result, truth: dict[str, float]) -> dict[str, float]:
+    """estimate / true error of every mode of the first six that has a signed estimate."""
     acc = result.accuracy
     out = {}
     for j, m in enumerate(result.modes[:6]):
         true = m.frequency_hz / truth[m.label] - 1.0
-        out[m.label] = acc.error_estimate[j] / true
+        if np.isfinite(acc.error_estimate[j]):
+            out[m.label] = acc.error_estimate[j] / true
     return out
 
 
-@pytest.mark.parametrize("elements", [8, 12, 20])
-def test_wright_estimate_within_a_factor_three_of_the_true_error(wright_truth, elements) -> None:
+def _check_bounds(result, truth: dict[str, float]) -> None:
+    """Issue 22: |true| <= error_bound <= 10 |true| + 1e-5 on every mode of the first six."""
+    acc = result.accuracy
+    for j, m in enumerate(result.modes[:6]):
+        true = abs(m.frequency_hz / truth[m.label] - 1.0)
+        assert true <= acc.error_bound[j] <= 10 * true + 1e-5, (m.label, true, acc.error_bound[j])
+
+
+@pytest.mark.parametrize(("elements", "estimated"), [(8, 4), (12, 5), (20, 6)])
+def test_wright_estimate_within_a_factor_three_of_the_true_error(wright_truth, elements,
+                                                                 estimated) -> None:
+    # the family of 8 elements has a quarter of 2: 3F and 4F are not in the asymptotic range
+    # there (their observed order is not ~2) and get no signed estimate, only their bound
     result, _ = solve_with_estimate(_wright(elements), RPM, 8)
     ratios = _ratios(result, wright_truth)
     assert [m.label for m in result.modes[:6]] == ["1L", "1F", "2F", "2L", "3F", "4F"]
+    assert len(ratios) >= estimated
     for label, r in ratios.items():
         assert 1 / 3 <= r <= 3, (label, r)  # measured 0.9 .. 1.5
+    _check_bounds(result, wright_truth)  # measured 1.0 .. 2.2 times the true error
 
 
 def test_wright_tol_1e4_gives_a_true_error_below_1e4(wright_truth) -> None:
@@ -90,16 +105,25 @@ def _stepped(elements: int):
 
 
 def test_stepped_blade_estimate_is_not_fooled_by_the_step() -> None:
-    # even counts in both intervals (6 + 4, 12 + 8): the half mesh is nested and similar;
-    # truth: 320 + 160 extrapolated. (An odd interval, 9 = 5 + 4, is not similar and the
-    # estimate of 2F..4F was measured off by up to 4000x: the result carries a note.)
-    fine, _ = solve_with_estimate(_stepped(320), RPM, 8)
-    truth = {m.label: fx for m, fx in zip(fine.modes, fine.accuracy.extrapolated_hz,
-                                          strict=True)}
-    for n in (10, 20):
+    # counts divisible by 4 in both intervals (12 + 8, 24 + 16): the half and quarter meshes
+    # are nested and similar; truth: 40, 80 and 160 elements extrapolated (sixth order). An
+    # explicit 10 = 6 + 4 is not a family mesh: no signed estimate, the bound still holds
+    # (against the automatic mesh). (An odd interval, 9 = 5 + 4, was measured off by up to
+    # 4000x with the earlier half-mesh estimate.)
+    # (the stepped blade's EA = GA = 1e12 N puts round-off of 1e-5 into 1L at 320 elements:
+    # finer meshes are no better truth)
+    fine = extrapolated_modes(_stepped(160), RPM, 8, elements=(40, 80, 160)).result
+    truth = {m.label: m.frequency_hz for m in fine.modes}
+    for n in (20, 40):
         result, _ = solve_with_estimate(_stepped(n), RPM, 8)
-        for label, r in _ratios(result, truth).items():
+        ratios = _ratios(result, truth)
+        assert len(ratios) >= 5, (n, ratios)
+        for label, r in ratios.items():
             assert 1 / 3 <= r <= 3, (n, label, r)
+        _check_bounds(result, truth)
+    result, _ = solve_with_estimate(_stepped(10), RPM, 8)
+    assert np.all(np.isnan(result.accuracy.error_estimate))
+    _check_bounds(result, truth)
 
 
 def test_repeated_pair_gets_equal_estimates() -> None:

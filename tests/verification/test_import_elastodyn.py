@@ -175,7 +175,7 @@ def test_adjustment_factors_scale_the_eigenvalues(
 
     def lam(p: Path) -> np.ndarray:
         deck = elastodyn_to_deck(p, tip_radius=63.0, hub_radius=1.5).deck
-        return run_modes(_radial_at_rest(deck), count=8).frequencies_hz ** 2
+        return run_modes(_radial_at_rest(deck), count=8, elements=20).frequencies_hz ** 2
 
     # backward-stable eigen-solve: the lowest eigenvalue's relative error is about eps times
     # lambda_max / lambda_1, and the rigid shear puts lambda_max near GA / (m h^2), i.e.
