@@ -35,6 +35,7 @@ from bladecli.model.beam import (
     prestress_stiffnesses,
 )
 from bladecli.model.geometry import Axis
+from bladecli.model.hinges import RootBasis, straight_positions
 from bladecli.model.inertia import (
     SIMPSON_WEIGHTS,
     BodyArrays,
@@ -427,6 +428,10 @@ class BladeModel:
         free: (n,) global DOF index (6 * node + dof) of every free DOF.
         tension: (n_elements, 2) centrifugal tension per Omega^2 at the evaluation points, kg m.
         body_arrays: lumped node bodies as arrays (mass, first moment, inertia of every node).
+        basis: the hinge coordinates (`bladecli.model.hinges`): M, K0, K2 and every vector on
+            the free DOFs are in the coordinates q with nodal DOFs x = T q; None (the default)
+            when they are the nodal DOFs themselves (a hingeless root, the model about a
+            steady state).
     """
 
     spec: BladeSpec
@@ -437,6 +442,7 @@ class BladeModel:
     free: np.ndarray
     tension: np.ndarray
     body_arrays: BodyArrays
+    basis: RootBasis | None = None
 
     @cached_property
     def pattern(self) -> Pattern:
@@ -466,8 +472,35 @@ class BladeModel:
         """
         return (self.K0 + (omega_rad_s**2) * self.K2).tocsr()
 
+    def physical(self, vec: np.ndarray) -> np.ndarray:
+        """Coordinates -> nodal DOFs on the free DOFs, x = T q (`bladecli.model.hinges`).
+
+        Args:
+            vec: (n,) or (n, k) in the model's coordinates.
+        """
+        return vec if self.basis is None else self.basis.physical(vec)
+
+    def coordinates(self, vec: np.ndarray) -> np.ndarray:
+        """Nodal DOFs on the free DOFs -> the model's coordinates, q = T^-1 x.
+
+        Args:
+            vec: (n,) or (n, k) nodal DOFs on the free DOFs (e.g. ``shape.ravel()[free]``).
+        """
+        return vec if self.basis is None else self.basis.coordinates(vec)
+
+    def congruence(self, A: sp.spmatrix) -> sp.csr_matrix:
+        """An inertia- or stress-sized operator on the nodal free DOFs in the model's
+        coordinates, T^T A T (`bladecli.model.hinges.RootBasis.congruence`)."""
+        return sp.csr_matrix(A) if self.basis is None else self.basis.congruence(A)
+
+    def material(self, A: sp.spmatrix) -> sp.csr_matrix:
+        """A material operator (elastic stiffness, stiffness-proportional damping) on the
+        nodal free DOFs in the model's coordinates (`bladecli.model.hinges.RootBasis.material`)."""
+        return sp.csr_matrix(A) if self.basis is None else self.basis.material(A)
+
     def expand(self, vec: np.ndarray) -> np.ndarray:
-        """Free-DOF vector(s) -> nodal array with zeros on the fixed DOFs.
+        """Free-DOF vector(s) in the model's coordinates -> nodal array with zeros on the
+        fixed DOFs (the hinge coordinates mapped back to nodal DOFs, `physical`).
 
         Args:
             vec: (n,) or (n, k) on free DOFs.
@@ -476,6 +509,7 @@ class BladeModel:
             (n_nodes, 6) or (n_nodes, 6, k).
         """
         nn = self.mesh.n_nodes
+        vec = self.physical(vec)
         if vec.ndim == 1:
             full = np.zeros(nn * NDOF, dtype=vec.dtype)
             full[self.free] = vec
@@ -725,16 +759,39 @@ def assemble(
     # K(Omega) = K0 + Omega^2 K2 keeps it
     k0 = np.concatenate([Ke.ravel(), np.zeros(Mb.size), springs])
     k2 = np.concatenate([Kp.ravel(), Kc.ravel(), np.zeros(NDOF)])
-    K0 = layout.k.matrix(k0)
-    K2 = layout.k.matrix(k2)
     M = layout.m.matrix(Mb.ravel())
+    basis = RootBasis.of(straight_positions(mesh.x), free)
+    if basis.identity:
+        K0 = layout.k.matrix(k0)
+        K2 = layout.k.matrix(k2)
+        _check_finite(spec, K0, K2, M)
+        model = BladeModel(spec=spec, mesh=mesh, M=M, K0=K0, K2=K2, free=free, tension=T2,
+                           body_arrays=bodies)
+        # the cached `BladeModel.pattern`, from the mesh's layout instead of a search of the
+        # matrices (a copy by dataclasses.replace computes its own)
+        model.__dict__["pattern"] = layout.pattern(K0, K2, M)
+        return model
+    # a free root DOF: hinge coordinates (`bladecli.model.hinges`), the material stiffness on
+    # the relative coordinates only, everything else transformed
+    n_inertial = _n_inertial(M)
+    k_springs = np.zeros(k0.size)
+    k_springs[-NDOF:] = springs
+    k0[-NDOF:] = 0.0
+    K0 = basis.material(layout.k.matrix(k0)) + layout.k.matrix(k_springs)
+    K2 = basis.congruence(layout.k.matrix(k2))
+    M = basis.congruence(M)
     _check_finite(spec, K0, K2, M)
-    model = BladeModel(spec=spec, mesh=mesh, M=M, K0=K0, K2=K2, free=free, tension=T2,
-                       body_arrays=bodies)
-    # the cached `BladeModel.pattern`, from the mesh's layout instead of a search of the
-    # matrices (a copy by dataclasses.replace computes its own)
-    model.__dict__["pattern"] = layout.pattern(K0, K2, M)
+    model = BladeModel(spec=spec, mesh=mesh, M=M, K0=K0.tocsr(), K2=K2, free=free, tension=T2,
+                       body_arrays=bodies, basis=basis)
+    model.__dict__["n_inertial"] = n_inertial
     return model
+
+
+def _n_inertial(M: sp.spmatrix) -> int:
+    """Free nodal DOFs with inertia (a non-zero row of the nodal M), `BladeModel.n_inertial`:
+    the hinge coordinates give a massless root rotation the blade's inertia, but not more
+    modes."""
+    return int(np.count_nonzero(np.abs(M).sum(axis=1).A1 > 0.0))
 
 
 def _check_finite(spec: BladeSpec, K0: sp.spmatrix, K2: sp.spmatrix, M: sp.spmatrix) -> None:
@@ -797,10 +854,9 @@ def assemble_reference(
         k2.append(centrifugal_block(body, float(mesh.radius[n])).ravel())
     springs = np.zeros(NDOF * NDOF)
     springs[:: NDOF + 1] = spec.root_springs
-    rows.append(np.repeat(np.arange(NDOF), NDOF))
-    cols.append(np.tile(np.arange(NDOF), NDOF))
-    k0.append(springs)
-    k2.append(np.zeros(NDOF * NDOF))
+    S = sp.coo_matrix((springs, (np.repeat(np.arange(NDOF), NDOF), np.tile(np.arange(NDOF),
+                                                                           NDOF))),
+                      shape=(ndof, ndof)).tocsr()
 
     R = np.concatenate(rows)
     Cc = np.concatenate(cols)
@@ -814,13 +870,16 @@ def assemble_reference(
     sub = np.ix_(free, free)
     arrays = BodyArrays(node_mass, np.array([b.s for b in bodies]),
                         np.array([b.J for b in bodies]))
+    # the hinge coordinates of a free root (`bladecli.model.hinges`)
+    basis = RootBasis.of(straight_positions(mesh.x), free)
     return BladeModel(
         spec=spec,
         mesh=mesh,
-        M=M[sub].tocsr(),
-        K0=K0[sub].tocsr(),
-        K2=K2[sub].tocsr(),
+        M=basis.congruence(M[sub]),
+        K0=(basis.material(K0[sub]) + S[sub]).tocsr(),
+        K2=basis.congruence(K2[sub]),
         free=free,
         tension=T2,
         body_arrays=arrays,
+        basis=None if basis.identity else basis,
     )

@@ -99,7 +99,8 @@ def structural_damping_matrix(model: BladeModel, mu: np.ndarray) -> sp.csr_matri
         (n, n) CSR matrix.
     """
     blocks = structural_damping_blocks(model.spec, model.mesh, mu)
-    return block_matrix(model.mesh, model.free, blocks)
+    # stiffness-proportional: a material operator, zero on the hinge coordinates
+    return model.material(block_matrix(model.mesh, model.free, blocks))
 
 
 def steady_structural_damping_matrix(blade: NonlinearBlade, q: np.ndarray,

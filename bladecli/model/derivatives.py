@@ -750,13 +750,15 @@ def matrix_derivatives(model: BladeModel, param: Parameter | str) -> MatrixDeriv
     if param.kind == "stiffness":
         dD_all = evaluation_stiffness_derivatives(spec, mesh, param)
         hit = np.flatnonzero(np.any(dD_all != 0.0, axis=(1, 2, 3)))
-        dK0 = block_matrix(mesh, free, elastic_stiffnesses(le[hit], dD_all[hit]), hit)
+        # material: on the relative coordinates only (`bladecli.model.hinges`)
+        dK0 = model.material(block_matrix(mesh, free, elastic_stiffnesses(le[hit], dD_all[hit]),
+                                          hit))
         return MatrixDerivatives(parameter=param, dM=zero, dK0=dK0, dK2=zero.copy())
     db = body_derivative_arrays(model, param)
-    dM = block_matrix(mesh, free, node_blocks=mass_blocks(db))
+    dM = model.congruence(block_matrix(mesh, free, node_blocks=mass_blocks(db)))
     node_k2 = centrifugal_block_derivatives(model.body_arrays, db, mesh.radius)
     element_k2 = None
     if param.name == "m":
         element_k2 = prestress_stiffnesses(le, tension_derivative(model, db))
-    dK2 = block_matrix(mesh, free, element_k2, node_blocks=node_k2)
+    dK2 = model.congruence(block_matrix(mesh, free, element_k2, node_blocks=node_k2))
     return MatrixDerivatives(parameter=param, dM=dM, dK0=zero, dK2=dK2)

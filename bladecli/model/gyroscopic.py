@@ -76,8 +76,9 @@ def gyroscopic_matrix(model: BladeModel) -> sp.csr_matrix:
     Returns:
         (n, n) skew-symmetric CSR matrix G1; at rotor speed Omega, G = Omega G1.
     """
-    return block_matrix(model.mesh, model.free,
-                        node_blocks=gyroscopic_blocks(model.body_arrays, _EZ))
+    # inertia-sized: transformed to the hinge coordinates (`bladecli.model.hinges`)
+    return model.congruence(block_matrix(model.mesh, model.free,
+                                         node_blocks=gyroscopic_blocks(model.body_arrays, _EZ)))
 
 
 def steady_gyroscopic_matrix(blade: NonlinearBlade, q: np.ndarray) -> sp.csr_matrix:

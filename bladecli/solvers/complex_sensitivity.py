@@ -134,8 +134,8 @@ def quadratic_derivatives(qm: QuadraticModel, param: Parameter, omega_rad_s: flo
     md = matrix_derivatives(model, param)
     dG1 = sp.csr_matrix((n, n))
     if qm.coriolis and param.kind == "inertia":
-        dG1 = block_matrix(mesh, free, node_blocks=gyroscopic_blocks(
-            body_derivative_arrays(model, param), _EZ))
+        dG1 = model.congruence(block_matrix(mesh, free, node_blocks=gyroscopic_blocks(
+            body_derivative_arrays(model, param), _EZ)))
     dC = sp.csr_matrix((n, n))
     if param.kind == "damper":
         dC = _damper_matrix(free, param)
@@ -145,7 +145,7 @@ def quadratic_derivatives(qm: QuadraticModel, param: Parameter, omega_rad_s: flo
         conn = mesh.connectivity
         le = mesh.x[conn[:, 2]] - mesh.x[conn[:, 0]]
         dD = evaluation_stiffness_derivatives(spec, mesh, param, np.asarray(spec.damping_mu))
-        dC = block_matrix(mesh, free, elastic_stiffnesses(le, dD))
+        dC = model.material(block_matrix(mesh, free, elastic_stiffnesses(le, dD)))
     return QuadraticDerivatives(param, md.dM, md.dK(omega_rad_s), dG1, dC)
 
 

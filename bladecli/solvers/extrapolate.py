@@ -257,7 +257,8 @@ def match_modes(fine: ModesResult, coarse: ModesResult, length: float
 def _element_weights(fine: ModesResult, model: BladeModel) -> np.ndarray:
     """(modes, n_elements) share of the discretisation error of every mode by element: its
     kinetic energy on the element (ends halved) times h^2 (second-order error)."""
-    X = np.stack([mode.shape.ravel()[model.free] for mode in fine.modes], axis=1)
+    X = model.coordinates(np.stack([mode.shape.ravel()[model.free] for mode in fine.modes],
+                                   axis=1))
     node_energy = np.zeros((model.mesh.n_nodes, X.shape[1]))
     np.add.at(node_energy, model.free // 6, X * (model.M @ X))
     conn = model.mesh.connectivity

@@ -159,7 +159,7 @@ def check_simple(result: ModesResult, chosen: Sequence[Mode]) -> None:
 
 def _free_vector(model: BladeModel, mode: Mode) -> np.ndarray:
     """The mode shape on the free DOFs (x^T M x = 1, sign of `Mode.shape`)."""
-    return np.asarray(mode.shape, dtype=float).ravel()[model.free]
+    return model.coordinates(np.asarray(mode.shape, dtype=float).ravel()[model.free])
 
 
 def bordered_derivatives(

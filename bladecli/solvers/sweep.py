@@ -244,7 +244,8 @@ def _sweep_path(
                 f"the eigen-solver found {len(res.modes)} of the {count} modes the fan plot "
                 f"tracks at {r:g} rpm (the others are not separated from round-off or are not "
                 "oscillatory); check the magnitudes of the deck's values, or track fewer modes")
-        X = np.stack([m.complex_shape.reshape(-1)[free] for m in res.modes], axis=1)
+        X = model.coordinates(np.stack([m.complex_shape.reshape(-1)[free] for m in res.modes],
+                                       axis=1))
         counter.tick()
         return _State(res, X)
 

@@ -35,6 +35,14 @@ def rich():
     return assemble(rich_blade(elements=30))
 
 
+@pytest.fixture(scope="module")
+def rich_hingeless():
+    """The rich blade clamped at the root: its nodal DOFs are the model's coordinates, so K
+    is banded (the articulated one's hinge coordinates couple every node, an arrow pattern
+    that SuperLU factorises, `bladecli.model.hinges`)."""
+    return assemble(dataclasses.replace(rich_blade(elements=30), root_fixed=(True,) * 6))
+
+
 def _mac(a: np.ndarray, b: np.ndarray) -> float:
     return float((a @ b) ** 2 / ((a @ a) * (b @ b)))
 
@@ -49,9 +57,10 @@ def test_sparse_and_dense_agree_on_a_coupled_blade(rich) -> None:
 
 
 @pytest.mark.parametrize("method", ["dense", "sparse"])
-def test_left_eigenvectors(rich, method: str) -> None:
+def test_left_eigenvectors(rich_hingeless, method: str) -> None:
     """y^T K = lambda y^T M, y^T M x = 1, and y equals the eigenvector of the transposed
     model (K0^T, K2^T) up to scale."""
+    rich = rich_hingeless
     sol = solve(rich, OMEGA, 6, method=method, left=True)
     K = rich.stiffness(OMEGA)
     Y, X = sol.left, sol.vectors
@@ -108,14 +117,16 @@ def test_start_vector_changes_nothing_but_the_work(rich) -> None:
     np.testing.assert_allclose(started.omega2, ref.omega2, rtol=1e-10)
 
 
-def test_superlu_fallback_gives_the_banded_results(rich, monkeypatch) -> None:
+def test_superlu_fallback_gives_the_banded_results(rich_hingeless, monkeypatch) -> None:
+    rich = rich_hingeless
     banded = solve(rich, OMEGA, 6, method="sparse")
     monkeypatch.setattr(eigen, "MAX_BANDWIDTH", 0)
     superlu = solve(rich, OMEGA, 6, method="sparse")
     np.testing.assert_allclose(superlu.omega2, banded.omega2, rtol=1e-10)
 
 
-def test_shared_pattern_equals_the_general_union(rich) -> None:
+def test_shared_pattern_equals_the_general_union(rich_hingeless) -> None:
+    rich = rich_hingeless
     fast = rich.pattern
     general = Pattern.of(rich.K0.tocoo(), rich.K2.tocoo(), rich.M.tocoo())
     assert (fast.kl, fast.ku) == (general.kl, general.ku) == (17, 17)

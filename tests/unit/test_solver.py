@@ -112,6 +112,6 @@ def test_a_nearly_torsion_free_blade_has_finite_normalised_shapes(tmp_path) -> N
     torsion = [m for m in r.modes if m.kind == "torsion"]
     assert torsion
     for m in torsion:
-        x = m.complex_shape.reshape(-1)[model.free].real
+        x = model.coordinates(m.complex_shape.reshape(-1)[model.free].real)
         assert np.all(np.isfinite(x))
         assert float(x @ (model.M @ x)) == pytest.approx(1.0, rel=1e-12)

@@ -146,7 +146,7 @@ def test_lag_damper_alone() -> None:
     wz = normal.by_label("1L").omega_rad_s
     x = np.zeros((model.mesh.n_nodes, 6))
     x[:, 1], x[:, 5] = model.mesh.x, 1.0
-    xr = x.reshape(-1)[model.free]
+    xr = model.coordinates(x.reshape(-1)[model.free])  # the hinge coordinate
     I = float(xr @ (model.M @ xr))
     for zeta in (0.05, 0.5, 2.0):  # light, heavy, overdamped
         c = 2 * zeta * I * wz

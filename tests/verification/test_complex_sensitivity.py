@@ -137,7 +137,7 @@ def test_damper_sensitivity_of_the_lag_mode_is_the_rigid_hinge_one() -> None:
     (e,) = res.entries
     x = np.zeros((model.mesh.n_nodes, 6))
     x[:, 1], x[:, 5] = model.mesh.x, 1.0
-    xr = x.reshape(-1)[model.free]
+    xr = model.coordinates(x.reshape(-1)[model.free])  # the hinge coordinate
     I = float(xr @ (model.M @ xr))
     s = solve_complex(straight_quadratic(model), rpm_to_rad_s(spec.rpm), 1).s[0]
     c = spec.root_dampers[5]

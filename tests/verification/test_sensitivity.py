@@ -159,7 +159,7 @@ def test_eigenvector_derivatives_match_finite_differences() -> None:
         vecs = {}
         for k in range(-SAMPLES, SAMPLES + 1):
             mk = modes(perturbed_model(model, p, k * h), count=COUNT)
-            X = np.array([m.shape.ravel()[model.free] for m in mk.modes]).T
+            X = model.coordinates(np.array([m.shape.ravel()[model.free] for m in mk.modes]).T)
             vecs[k] = X / np.linalg.norm(X, axis=0)
         for i, ed in enumerate(eds):
             v = {k: X[:, i] * np.sign(X[:, i] @ ed.x) for k, X in vecs.items()}

@@ -180,7 +180,7 @@ def _polished_torsion(spec, fan: FanPlotResult) -> tuple[np.ndarray, np.ndarray]
     lam = np.zeros(fan.rpm.size)
     err = np.zeros(fan.rpm.size)
     for path in (range(start, -1, -1), range(start + 1, fan.rpm.size)):
-        lj, x = mode.omega_squared, mode.shape.ravel()[model.free]
+        lj, x = mode.omega_squared, model.coordinates(mode.shape.ravel()[model.free])
         for i in path:
             K = model.stiffness(fan.rpm[i] * np.pi / 30.0)
             l1, X1, ok1 = eigen.newton_pairs(K, model.M, np.array([lj]), x[:, None])

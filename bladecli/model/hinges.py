@@ -1,0 +1,167 @@
+"""Hinge coordinates: the rigid motion of the free root DOFs as coordinates of their own.
+
+Why: on a blade whose root is free to rotate (flap and lag hinges, ``root: articulated``) or to
+translate, the hinge modes are (nearly) rigid motions of the whole blade. In the nodal DOFs of
+the paper (six per node) such a motion has O(L) entries on every node, and the material
+stiffness of eq. 9-16, with entries of EA / l_e and GA / l_e, annihilates it only in exact
+arithmetic: the stored matrix K applied to it leaves a round-off force of about
+eps ||K|| L per node, eps n EA L in all. Against the hinge's own stiffness (a spring, or
+Omega^2 I) that is a relative eigenvalue error that grows as n^3 EA / (k L^2) with the number
+of elements n: refining the mesh of a stiff articulated blade made the hinge frequencies wrong
+(issue 22, docs/theory.md "Hinge coordinates").
+
+The coordinates: every free root DOF d gets the rigid motion r_d of the whole blade that it
+drives (a translation e_d of every node, or a rotation e_d about the root node:
+u_n = e_d x (x_n - x_0), theta_n = e_d); the other coordinates are the nodal DOFs of the
+non-root nodes *relative* to that rigid motion (so the relative displacement is clamped at the
+root). The nodal DOFs are
+
+    x = T q,   T = I + N,   N[:, d] = r_d with its root entry removed,
+
+N has non-zero entries only in the columns of the free root DOFs and only in the rows of the
+other nodes, so N N = 0 and T^-1 = I - N. Each coordinate keeps the free-DOF index of the DOF it
+replaces (`BladeModel.free`): a hinge angle is the root rotation, a relative coordinate sits at
+its node and DOF, so the kind of a coordinate (flap, lag, ...) and the node it belongs to are
+unchanged.
+
+The equations are combined by T^T (virtual work of the rigid motions: the hinge row is the
+moment of all the nodes' equations about the hinge, which the finite-volume fluxes of eq. 7-8
+leave with the root's spring and the loads of the bodies only). The material stiffness
+annihilates the rigid motions on both sides, K_e r_d = 0 (the strain operator of eq. 16 is exact
+on a rigid motion) and r_d^T K_e = 0 (the internal fluxes of neighbouring volumes cancel, arms
+of eq. 8 included), so
+
+    T^T K_e T = Z K_e Z,   Z: the root DOFs' rows and columns set to zero          (`material`)
+
+exactly: the material stiffness is assembled on the relative coordinates only, and is zero on
+the hinge coordinates by construction, never by cancellation. Everything else (mass, eq. 24;
+pre-stress and centrifugal stiffness, eq. 14-17 and 31-32; gyroscopic matrix, eq. 33; root
+springs and dampers) is transformed, T^T A T (`congruence`): its entries are inertia- and
+stress-sized, so the products are benign. The eigenvalues are those of the nodal model (the
+transformation is a congruence with an invertible T), the eigenvectors are mapped back by
+`RootBasis.physical`.
+
+On a hingeless root (no free root DOF) T = I and nothing changes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+NDOF = 6
+
+
+@dataclass(frozen=True)
+class RootBasis:
+    """The hinge coordinates of a blade: x = T q with T = I + N (module doc).
+
+    Attributes:
+        n: number of free DOFs.
+        root: (k,) positions, among the free DOFs, of the free root DOFs (the hinge
+            coordinates); empty on a hingeless root.
+        N: (n, n) CSR, the rigid motions of the free root DOFs on the other free DOFs.
+    """
+
+    n: int
+    root: np.ndarray
+    N: sp.csr_matrix
+
+    @classmethod
+    def of(cls, positions: np.ndarray, free: np.ndarray) -> RootBasis:
+        """The basis of a blade whose nodes sit at ``positions``.
+
+        Args:
+            positions: (n_nodes, 3) node positions, m, in the frame of the nodal DOFs (node 0
+                is the root).
+            free: (n,) global index (6 node + dof) of every free DOF.
+
+        Returns:
+            The basis; ``N`` is empty when no root DOF is free.
+        """
+        free = np.asarray(free)
+        n = free.size
+        root = np.flatnonzero(free < NDOF)
+        to_free = np.full(positions.shape[0] * NDOF, -1)
+        to_free[free] = np.arange(n)
+        arm = positions[1:] - positions[0]  # (nn - 1, 3)
+        rows, cols, vals = [], [], []
+        for j in root:
+            d = int(free[j])
+            motion = np.zeros((arm.shape[0], NDOF))
+            e = np.zeros(3)
+            e[d % 3] = 1.0
+            if d < 3:
+                motion[:, d] = 1.0
+            else:
+                motion[:, :3] = np.cross(e, arm)
+                motion[:, d] = 1.0
+            idx = to_free[NDOF * np.arange(1, positions.shape[0])[:, None] + np.arange(NDOF)]
+            keep = (idx >= 0) & (motion != 0.0)
+            rows.append(idx[keep])
+            cols.append(np.full(int(keep.sum()), j))
+            vals.append(motion[keep])
+        if rows:
+            N = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows),
+                                                      np.concatenate(cols))), shape=(n, n))
+        else:
+            N = sp.csr_matrix((n, n))
+        return cls(n, root, N)
+
+    @property
+    def identity(self) -> bool:
+        """True when T = I (no free root DOF): the coordinates are the nodal DOFs."""
+        return self.root.size == 0
+
+    def physical(self, q: np.ndarray) -> np.ndarray:
+        """Nodal DOFs x = T q of coordinates q, (n,) or (n, k)."""
+        if self.identity:
+            return q
+        return q + _product(self.N, q)
+
+    def coordinates(self, x: np.ndarray) -> np.ndarray:
+        """Coordinates q = T^-1 x = x - N x of nodal DOFs x, (n,) or (n, k)."""
+        if self.identity:
+            return x
+        return x - _product(self.N, x)
+
+    def congruence(self, A: sp.spmatrix) -> sp.csr_matrix:
+        """T^T A T of an (n, n) matrix on the nodal DOFs: an inertia- or stress-sized operator
+        (mass, pre-stress, centrifugal, gyroscopic) in the hinge coordinates."""
+        A = sp.csr_matrix(A)
+        if self.identity:
+            return A
+        T = sp.identity(self.n, format="csr") + self.N
+        out = (T.T @ A @ T).tocsr()
+        out.sum_duplicates()
+        out.sort_indices()
+        return out
+
+    def material(self, A: sp.spmatrix) -> sp.csr_matrix:
+        """T^T A T of a material operator (elastic stiffness of eq. 9-16, stiffness-
+        proportional damping): A with the hinge coordinates' rows and columns set to zero,
+        which is T^T A T exactly because A annihilates the rigid motions on both sides."""
+        A = sp.csr_matrix(A)
+        if self.identity:
+            return A
+        keep = np.ones(self.n)
+        keep[self.root] = 0.0
+        Zm = sp.diags(keep, format="csr")
+        out = (Zm @ A @ Zm).tocsr()
+        out.eliminate_zeros()
+        out.sort_indices()
+        return out
+
+
+def _product(N: sp.csr_matrix, x: np.ndarray) -> np.ndarray:
+    if np.iscomplexobj(x):
+        return N @ x.real + 1j * (N @ x.imag)
+    return N @ x
+
+
+def straight_positions(x: np.ndarray) -> np.ndarray:
+    """(n_nodes, 3) node positions of a straight radial blade, nodes at distance ``x`` (m)
+    from the root along the blade axis e_1 (the linear model of `bladecli.model.assembly`)."""
+    return np.stack([x, np.zeros_like(x), np.zeros_like(x)], axis=1)
