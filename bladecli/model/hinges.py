@@ -165,3 +165,41 @@ def straight_positions(x: np.ndarray) -> np.ndarray:
     """(n_nodes, 3) node positions of a straight radial blade, nodes at distance ``x`` (m)
     from the root along the blade axis e_1 (the linear model of `bladecli.model.assembly`)."""
     return np.stack([x, np.zeros_like(x), np.zeros_like(x)], axis=1)
+
+
+ROUNDOFF_MAX = 1.0e-5
+"""Largest bound on the relative frequency error that the round-off of a stiffness matrix in
+nodal DOFs may cause on a hinge mode (`roundoff_bound`) before the model is refused."""
+
+
+def roundoff_bound(K: sp.spmatrix, M: sp.spmatrix, basis: RootBasis, springs: np.ndarray,
+                   omega2: float) -> np.ndarray:
+    """First-order bound on the relative frequency error of every hinge mode that the round-off
+    of a stiffness K stored in nodal DOFs causes (K's material part does not vanish on the
+    rigid motion r_d by construction there, only to eps |K|).
+
+    ``rho_d = eps |r_d|^T |K| |r_d| / (2 (Omega^2 r_d^T M r_d + k_d))``: the perturbation of
+    r^T K r by the rounding of each entry, against the hinge's own stiffness (its spring plus
+    the centrifugal stiffness of the order of Omega^2 I); half of it on the frequency.
+
+    Args:
+        K: (n, n) stiffness on the nodal free DOFs.
+        M: (n, n) mass on the nodal free DOFs.
+        basis: the rigid motions of the free root DOFs.
+        springs: (n,) root spring stiffness of every free DOF (0 elsewhere).
+        omega2: Omega^2, (rad/s)^2.
+
+    Returns:
+        (k,) the bound for every free root DOF (``basis.root``).
+    """
+    out = np.zeros(basis.root.size)
+    absK = abs(sp.csr_matrix(K))
+    for i, j in enumerate(basis.root):
+        e = np.zeros(basis.n)
+        e[j] = 1.0
+        r = basis.physical(e)
+        stiffness = omega2 * float(r @ (M @ r)) + abs(float(springs[j]))
+        if stiffness > 0.0:
+            out[i] = np.finfo(float).eps * float(np.abs(r) @ (absK @ np.abs(r))) / (
+                2.0 * stiffness)
+    return out

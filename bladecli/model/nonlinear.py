@@ -76,6 +76,7 @@ from bladecli.model.geometry import (
     skews,
     tangent_operator,
 )
+from bladecli.model.hinges import ROUNDOFF_MAX, RootBasis, roundoff_bound
 from bladecli.model.inertia import BodyArrays, Stations, mass_blocks
 from bladecli.model.spec import BladeSpec
 
@@ -954,7 +955,46 @@ def linearize(blade: NonlinearBlade, q: np.ndarray, omega2: float,
     K = blade.local_tangent(q, J)
     M = blade.free_mass(q)
     free = blade.free
+    _check_roundoff(blade, K, M, omega2)
     K2 = sp.csr_matrix((np.zeros_like(K.data), K.indices, K.indptr), shape=K.shape)
     tension = np.zeros((blade.mesh.n_elements, 2))  # not a K0 + Omega^2 K2 model: unused
     return BladeModel(spec=blade.spec, mesh=blade.mesh, M=M, K0=K, K2=K2, free=free,
                       tension=tension, body_arrays=blade.bodies)
+
+
+def _check_roundoff(blade: NonlinearBlade, K: sp.csr_matrix, M: sp.csr_matrix,
+                    omega2: float) -> None:
+    """Refuse a tangent whose round-off on the hinge modes exceeds `hinges.ROUNDOFF_MAX`.
+
+    The tangent about a steady state is in nodal DOFs: its material part vanishes on a rigid
+    hinge motion only to eps |K| (`bladecli.model.hinges`; the linear model of a straight blade
+    has hinge coordinates instead). Where that round-off could move a hinge frequency by more
+    than `hinges.ROUNDOFF_MAX`, a ModelError says so instead of a wrong number.
+    """
+    free = blade.free
+    if not np.any(free < NDOF):
+        return
+    basis = RootBasis.of(blade.X - blade.X[0], free)
+    springs = np.zeros(free.size)
+    root = free < NDOF
+    springs[root] = np.asarray(blade.spec.root_springs, dtype=float)[free[root]]
+    rho = roundoff_bound(K, M, basis, springs, omega2)
+    worst = int(np.argmax(rho))
+    if rho[worst] <= ROUNDOFF_MAX:
+        return
+    table = blade.spec.sections.D
+    names = ("EA", "GAy", "GAz", "GJ", "EIy", "EIz")
+    diag = np.abs(np.diagonal(table, axis1=1, axis2=2)).max(axis=0)
+    k = int(np.argmax(diag))
+    factor = rho[worst] / ROUNDOFF_MAX
+    dof = ("ux", "uy", "uz", "rx", "ry", "rz")[int(free[basis.root[worst]])]
+    raise ModelError(
+        f"blade {blade.spec.name!r} is beyond double precision about its steady state: with "
+        f"{names[k]} up to {diag[k]:.3g} on {blade.mesh.n_elements} elements, the round-off of "
+        f"the tangent stiffness on the rigid hinge motion ({dof}) bounds the error of its "
+        f"frequency at {rho[worst]:.1e}, {factor:.3g} times the {ROUNDOFF_MAX:.0e} allowed "
+        f"(the bound grows as elements^2 x {names[k]}). Lower {names[k]} (and the other "
+        f"axial/shear stiffnesses) by a factor of {factor:.3g} or more (a blade that stiff in "
+        "them behaves the same) or use fewer elements; the straight blade without precone, "
+        "prebend or sweep has hinge coordinates and no such limit "
+        "(docs/theory.md, 'Hinge coordinates')")
