@@ -1,0 +1,177 @@
+"""Refinement converges on stiff articulated blades (issue 22 item 3).
+
+Glossary: m mass per length (kg/m), L blade length (m), W rotor speed (rad/s), I = m L^3 / 3
+the blade's flap/lag inertia about the hinges at the rotation axis (root_radius 0), k_b, k_z
+the flap and lag hinge springs (N m/rad), b_p the precone, b0 the steady coning.
+
+Source (closed forms of a rigid blade on hinge springs, `bladecli.verification.problems.
+coned_hinge_closed_form` with e = 0): w_b^2 = (k_b + W^2 I cos 2 b0) / I, w_z^2 = (k_z - W^2 I
+sin^2 b0) / I; straight (b_p = 0): w_b^2 = (k_b + W^2 I) / I, w_z^2 = k_z / I. With Coriolis
+forces (flap hinge inboard of lag): the roots of (I s^2 + I w_b^2)(I s^2 + I w_z^2) + G^2 s^2,
+G = 2 W I sin b0.
+
+Tolerance: the lumped inertia's O(h^2) error, 3e-4 (20 / n)^2 (the finite-volume lumping of
+a uniform blade misses I by about 1.5e-4 at 20 elements, the hinge frequencies by half that,
+doubled for margin), plus 3e-6 for the blade's own flexibility (W^2 m L^4 / EI = 1e-5 at
+EI = 1e12 on the flap mode, a third of it on the frequency) and the solver (1e-9). Before the
+hinge coordinates of `bladecli.model.hinges` the 1L error was -1.1e-3 at 24 elements and
+-2.5e-2 at 192 (the round-off eps n^3 EA of the material stiffness on the hinge motion).
+
+About a steady state (precone) the tangent is in nodal DOFs; where its round-off bound on a
+hinge frequency exceeds 1e-5 the model is refused (`ModelError`, exit 1), never a wrong number.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from bladecli.errors import ModelError
+from bladecli.model.assembly import assemble
+from bladecli.model.hinges import RootBasis, roundoff_bound, straight_positions
+from bladecli.model.nonlinear import NonlinearBlade
+from bladecli.model.quadratic import steady_quadratic, straight_quadratic
+from bladecli.model.spec import uniform_spec
+from bladecli.solvers.complex_modes import complex_modes
+from bladecli.solvers.eigen import modes
+from bladecli.solvers.steady import modal_model, solve_steady
+from bladecli.units import rad_s_to_rpm
+from bladecli.verification.problems import coned_hinge_closed_form
+
+M, L, W = 10.0, 10.0, 10.0
+I = M * L**3 / 3.0
+KB, KZ = I * W**2 / 2.0, I * W**2 / 5.0
+MESHES = (12, 24, 48, 96, 192)
+
+
+def _spec(n: int, precone_deg: float = 0.0, coriolis: bool = False, EA: float = 1e14,
+          EI: float = 1e12):
+    s = uniform_spec(length=L, m=M, EIy=EI, EIz=EI, GJ=EI, EA=EA, GA=EA, Jx=1e-3, Jy=0.0,
+                     Jz=0.0, root="articulated", elements=n)
+    return dataclasses.replace(s, root_springs=(0.0, 0.0, 0.0, 0.0, KB, KZ),
+                               precone_deg=precone_deg, coriolis=coriolis)
+
+
+def _tolerance(n: int) -> float:
+    return 3e-4 * (20.0 / n) ** 2 + 3e-6
+
+
+def _exact(precone_deg: float, coriolis: bool) -> tuple[float, float]:
+    """(1F, 1L) in rad/s of the rigid blade."""
+    b0, wb, wz = coned_hinge_closed_form(0.0, L, M, np.deg2rad(precone_deg), W, KB, KZ)
+    if not coriolis:
+        return wb, wz
+    G = 2.0 * W * I * np.sin(b0)
+    coef = np.polymul([I, 0.0, I * wb**2], [I, 0.0, I * wz**2]) + np.array(
+        [0.0, 0.0, G**2, 0.0, 0.0])
+    roots = np.roots(coef)
+    lo, hi = np.sort(np.abs(roots[roots.imag > 0].imag))
+    return float(hi), float(lo)
+
+
+@pytest.mark.parametrize("coriolis", [False, True], ids=["normal", "coriolis"])
+@pytest.mark.parametrize("n", MESHES)
+def test_straight_hinged_blade_converges(n: int, coriolis: bool) -> None:
+    spec = _spec(n, coriolis=coriolis)
+    model = assemble(spec)
+    rpm = rad_s_to_rpm(W)
+    r = (complex_modes(straight_quadratic(model, True), rpm=rpm, count=3) if coriolis
+         else modes(model, rpm=rpm, count=3))
+    wf, wl = _exact(0.0, coriolis)
+    tol = _tolerance(n)
+    assert abs(r.by_label("1F").omega_rad_s / wf - 1.0) <= tol
+    assert abs(r.by_label("1L").omega_rad_s / wl - 1.0) <= tol
+
+
+@pytest.mark.parametrize("coriolis", [False, True], ids=["normal", "coriolis"])
+@pytest.mark.parametrize("n", MESHES)
+def test_coned_stiff_hinged_blade_is_refused_not_wrong(n: int, coriolis: bool) -> None:
+    """EA = GA = 1e14 about the coned steady state: beyond double precision in nodal DOFs at
+    every mesh (bound 2.5e-4 at 12 elements, growing as n^2), so a ModelError names EA."""
+    blade = NonlinearBlade.of(_spec(n, 8.0, coriolis))
+    state = solve_steady(blade, W)
+    with pytest.raises(ModelError, match="EA") as info:
+        model = modal_model(blade, state)
+        if coriolis:
+            steady_quadratic(blade, state.q, model)
+    assert "beyond double precision" in str(info.value)
+
+
+@pytest.mark.parametrize("coriolis", [False, True], ids=["normal", "coriolis"])
+@pytest.mark.parametrize("n", (12, 24))
+def test_coned_hinged_blade_within_precision_converges(n: int, coriolis: bool) -> None:
+    """EA = GA = 1e12, EI = 1e10 with 8 deg precone, on the meshes the round-off bound admits:
+    the closed form to the lumping error, plus the flexibility of EI = 1e10 (W^2 m L^4 / EI =
+    1e-3 on the flap mode before the lumping; measured 1.2e-5 at 96 elements), 3e-5."""
+    spec = _spec(n, 8.0, coriolis, EA=1e12, EI=1e10)
+    blade = NonlinearBlade.of(spec)
+    state = solve_steady(blade, W)
+    model = modal_model(blade, state)
+    rpm = rad_s_to_rpm(W)
+    r = (complex_modes(steady_quadratic(blade, state.q, model), rpm=rpm, count=3) if coriolis
+         else modes(model, rpm=rpm, count=3))
+    wf, wl = _exact(8.0, coriolis)
+    tol = _tolerance(n) + 3e-5
+    assert abs(r.by_label("1F").omega_rad_s / wf - 1.0) <= tol
+    assert abs(r.by_label("1L").omega_rad_s / wl - 1.0) <= tol
+
+
+def test_material_stiffness_annihilates_the_rigid_hinge_motions() -> None:
+    """The identity T^T K_e T = Z K_e Z that `RootBasis.material` rests on: K_e r = 0 and
+    r^T K_e = 0 for every rigid motion r of a twisted, free-free blade, to eps |K_e| (the
+    ratio measured 8e-16 and 4e-16)."""
+    from bladecli.model.assembly import block_matrix, build_mesh, evaluation_stiffnesses
+    from bladecli.model.beam import elastic_stiffnesses
+
+    spec = dataclasses.replace(
+        uniform_spec(length=10.0, m=10.0, EIy=3e5, EIz=1e6, GJ=2e5, EA=1e7, GA=5e6, Jx=1e-3,
+                     elements=5, twist_deg=20.0), root_fixed=(False,) * 6)
+    mesh = build_mesh(spec)
+    free = np.arange(6 * mesh.n_nodes)
+    conn = mesh.connectivity
+    le = mesh.x[conn[:, 2]] - mesh.x[conn[:, 0]]
+    Ke = block_matrix(mesh, free, elastic_stiffnesses(le, evaluation_stiffnesses(spec, mesh)))
+    basis = RootBasis.of(straight_positions(mesh.x), free)
+    R = basis.physical(np.eye(free.size)[:, basis.root])
+    scale = abs(Ke).max()
+    assert np.abs(Ke @ R).max() <= 50 * np.finfo(float).eps * scale
+    assert np.abs(R.T @ Ke).max() <= 50 * np.finfo(float).eps * scale
+    # and the material operator in the hinge coordinates is that identity
+    Kq = basis.congruence(Ke).toarray()
+    np.testing.assert_allclose(Kq, basis.material(Ke).toarray(), rtol=0,
+                               atol=1e3 * np.finfo(float).eps * scale)
+
+
+def test_well_conditioned_articulated_deck_unchanged() -> None:
+    """The hinge coordinates change a well-conditioned articulated blade by round-off only:
+    eigenvalues against the nodal-DOF model (the same matrices mapped back, as they were
+    assembled before), within the nodal model's own round-off bound on the hinge modes
+    (`roundoff_bound`, 1e-7 here: the rigid lag at 1.4 Hz moves by 2e-8)."""
+    spec = dataclasses.replace(
+        uniform_spec(length=4.75, root_radius=0.25, m=10.0, EIy=1e5, EIz=1e6, GJ=1e5,
+                     EA=1e11, GA=1e11, Jx=0.05, Jy=0.0, Jz=0.05, root="articulated",
+                     elements=20), rpm=300.0)
+    model = assemble(spec)
+    basis = model.basis
+    assert basis is not None
+    # back to nodal DOFs: T^-T A_q T^-1
+    import scipy.sparse as sp
+
+    Ti = sp.identity(basis.n, format="csr") - basis.N
+    nodal = dataclasses.replace(model, M=(Ti.T @ model.M @ Ti).tocsr(),
+                                K0=(Ti.T @ model.K0 @ Ti).tocsr(),
+                                K2=(Ti.T @ model.K2 @ Ti).tocsr(), basis=None)
+    a = modes(model, rpm=300.0, count=6)
+    b = modes(nodal, rpm=300.0, count=6)
+    # the nodal model's own round-off on the hinge modes bounds the difference
+    omega2 = (300.0 * np.pi / 30.0) ** 2
+    rho = roundoff_bound(nodal.stiffness(300.0 * np.pi / 30.0), nodal.M, basis,
+                         np.zeros(basis.n), omega2)
+    assert 1e-12 < rho.max() < 1e-6
+    np.testing.assert_allclose([m.omega_rad_s for m in a.modes],
+                               [m.omega_rad_s for m in b.modes], rtol=rho.max() + 1e-10)
+    for x, y in zip(a.modes, b.modes, strict=True):
+        assert abs(float(np.vdot(x.shape.ravel(), y.shape.ravel()))) == pytest.approx(
+            float(np.linalg.norm(x.shape) * np.linalg.norm(y.shape)), rel=1e-6)
