@@ -175,3 +175,28 @@ def test_well_conditioned_articulated_deck_unchanged() -> None:
     for x, y in zip(a.modes, b.modes, strict=True):
         assert abs(float(np.vdot(x.shape.ravel(), y.shape.ravel()))) == pytest.approx(
             float(np.linalg.norm(x.shape) * np.linalg.norm(y.shape)), rel=1e-6)
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="known: the hingeless NREL 5MW deck's 1F/1L drift by "
+                   "2e-5..3e-5 between 125 and 1000 elements (docs/theory.md, Hinge coordinates); "
+                   "the EA/GA rigid constraints are not implemented yet")
+def test_nrel5mw_bmodes_drift() -> None:
+    """pyBModes NREL 5MW to 1000 elements: 250, 500 and 1000 elements within 1e-5 of the
+    Richardson value of 500 and 1000 (issue 22), plus the h^2 error estimate itself."""
+    from bladecli.deck.convert import to_spec
+    from bladecli.deck.load import load_deck
+    from bladecli.verification.problems import deck_path
+
+    spec = to_spec(load_deck(deck_path("reference/nrel5mw-bmodes.yaml")))
+    W = spec.rpm * np.pi / 30.0
+    res = {}
+    for n in (125, 250, 500, 1000):
+        blade = NonlinearBlade.of(spec, n)
+        r = modes(modal_model(blade, solve_steady(blade, W)), rpm=spec.rpm, count=6)
+        res[n] = np.array([m.omega_rad_s for m in r.modes])
+    ref = res[1000] + (res[1000] - res[500]) / 3.0
+    for n in (250, 500, 1000):
+        # the h^2 error of n elements, scaled from 125, plus 1e-5 of drift allowed
+        allowed = np.abs(res[125] / ref - 1.0) * (125 / n) ** 2 + 1e-5
+        assert np.all(np.abs(res[n] / ref - 1.0) <= allowed), n
