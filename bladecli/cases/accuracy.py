@@ -90,7 +90,7 @@ def _coarse_partners(spec: BladeSpec, rpm: float | None, fine: ModesResult, coun
 
 
 def _roundoff(model: BladeModel, fine: ModesResult) -> np.ndarray:
-    X = np.stack([m.shape.ravel()[model.free] for m in fine.modes], axis=1)
+    X = model.coordinates(np.stack([m.shape.ravel()[model.free] for m in fine.modes], axis=1))
     lam = np.array([m.omega_squared for m in fine.modes])
     return roundoff_bounds(model.stiffness(fine.omega_rad_s), model.M, X, lam)
 
