@@ -159,14 +159,16 @@ def modes(
                                                  "frequencies (they are always in the files).")
     ] = False,
     no_estimate: Annotated[
-        bool, typer.Option("--no-estimate", help="Skip the error estimate (one solve on the "
-                                                 "half mesh).")
+        bool, typer.Option("--no-estimate", help="Skip the error bound and estimate (the "
+                                                 "solves of the half and quarter mesh).")
     ] = False,
 ) -> None:
     """Natural frequencies and mode shapes of the rotating blade.
 
-    Every normal mode carries an estimate of its discretisation error (relative, signed), from
-    the deck's mesh and the nested mesh of half its elements. Writes modes.csv, modes.json,
+    Every normal mode carries a bound of its relative error (discretisation and round-off) and,
+    where the meshes show second-order convergence, a signed estimate: from the deck's mesh
+    and its nested half and quarter (the automatic mesh, mesh: auto, is built for that), or
+    against the automatic mesh when the deck's mesh is not of that family. Writes modes.csv, modes.json,
     steady.csv (the state the modes are linearised about: the deflected axis of a coned,
     prebent or swept blade) and modes.png into the output folder. With Coriolis forces
     (--coriolis or physics.coriolis) or damping (root_dampers, physics.structural_damping) the
@@ -721,12 +723,17 @@ def sweep_command(
     coriolis: CoriolisOpt = None,
     tol: TolOpt = None,
     max_elements: MaxElementsOpt = None,
+    no_estimate: Annotated[
+        bool,
+        typer.Option("--no-estimate", help="Skip every variant's error bound (the solves of "
+                                           "its half and quarter mesh)."),
+    ] = False,
 ) -> None:
     """Parameter study: the modes of many variants of a deck, on a grid or Monte Carlo.
 
     Every variant is built from the validated deck and validated again. Writes sweep.csv (one
-    row per variant: its values, status, error and every frequency by label), sweep.json and
-    sweep.png. A variant that fails to solve is recorded with its error; the exit code is then 1.
+    row per variant: its values, status, error, every frequency by label and its relative error
+    bound), sweep.json and sweep.png. A variant that fails to solve is recorded with its error; the exit code is then 1.
 
     Examples: blade sweep decks/isakson-eisley.yaml --vary twist=0:90:10;
     blade sweep decks/paper-table1.yaml --samples 200 --scatter EIy=5%,m=2% --seed 1
@@ -751,7 +758,7 @@ def sweep_command(
                                elements=elements, coriolis=coriolis, jobs=jobs,
                                scheduler=scheduler,
                                resume=resume, on_progress=progress.update,
-                               on_start=progress.start)
+                               on_start=progress.start, estimate=not no_estimate)
     except UsageError as exc:
         _err.print(f"error: {exc}", markup=False)
         raise typer.Exit(EXIT_USAGE) from None

@@ -63,6 +63,8 @@ class VariantResult:
         frequency_per_rev: frequency over rotor speed, (count,); None at 0 RPM.
         key: the resume key of the variant.
         resumed: taken from an earlier run.
+        error_bound: relative error bound of every frequency (`bladecli.cases.accuracy`),
+            (count,), None for a complex mode; empty without the estimate.
     """
 
     index: int
@@ -76,6 +78,13 @@ class VariantResult:
     frequency_per_rev: tuple[float | None, ...]
     key: str = ""
     resumed: bool = False
+    error_bound: tuple[float | None, ...] = ()
+
+    def bound_of(self, label: str) -> float | None:
+        """Error bound of the mode with this label, None if it has none."""
+        if label in self.labels and self.error_bound:
+            return self.error_bound[self.labels.index(label)]
+        return None
 
     def frequency_of(self, label: str) -> float | None:
         """Frequency (Hz) of the mode with this label, None if it has none."""
@@ -134,6 +143,7 @@ class _Task:
     count: int
     elements: int | None
     key: str
+    estimate: bool = False
 
 
 def solve_variant(task: _Task) -> VariantResult:
@@ -142,7 +152,8 @@ def solve_variant(task: _Task) -> VariantResult:
 
     t0 = time.perf_counter()
     try:
-        result = run_modes(task.deck, count=task.count, elements=task.elements)
+        result = run_modes(task.deck, count=task.count, elements=task.elements,
+                           estimate=task.estimate)
     except BladeError as exc:
         return VariantResult(task.index, task.values, "failed", str(exc),
                              time.perf_counter() - t0, (), (), (), (), task.key)
@@ -155,13 +166,16 @@ def solve_variant(task: _Task) -> VariantResult:
         task.index, task.values, "ok", None, time.perf_counter() - t0,
         tuple(m.label for m in result.modes), tuple(m.kind for m in result.modes),
         tuple(m.frequency_hz for m in result.modes),
-        tuple(m.frequency_per_rev for m in result.modes), task.key)
+        tuple(m.frequency_per_rev for m in result.modes), task.key,
+        error_bound=() if acc is None or acc.error_bound is None
+        else tuple(float(b) for b in acc.error_bound))
 
 
 def variant_key(deck_sha256: str, settings: Sequence[Setting], values: Sequence[float],
-                count: int, elements: int | None, coriolis: bool | None = None) -> str:
-    """Resume key of a variant: what determines its result (``coriolis`` only when given, so
-    that the keys of earlier runs stay valid)."""
+                count: int, elements: int | None, coriolis: bool | None = None,
+                estimate: bool = False) -> str:
+    """Resume key of a variant: what determines its result (``coriolis`` and ``estimate``
+    only when given, so that the keys of earlier runs stay valid)."""
     data: dict[str, Any] = {
         "deck_sha256": deck_sha256, "version": __version__, "count": count,
         "elements": elements, "settings": [[s.name, s.kind] for s in settings],
@@ -169,6 +183,8 @@ def variant_key(deck_sha256: str, settings: Sequence[Setting], values: Sequence[
     }
     if coriolis is not None:
         data["coriolis"] = bool(coriolis)
+    if estimate:
+        data["estimate"] = True
     payload = json.dumps(data, sort_keys=True)
     return hashlib.sha256(payload.encode()).hexdigest()[:32]
 
@@ -180,7 +196,8 @@ def record_of(v: VariantResult) -> dict[str, Any]:
         "error": v.error, "seconds": v.seconds,
         "modes": [
             {"index": i + 1, "label": lab, "kind": kind, "frequency_hz": f,
-             "frequency_per_rev": nu}
+             "frequency_per_rev": nu,
+             **({"error_bound": v.error_bound[i]} if v.error_bound else {})}
             for i, (lab, kind, f, nu) in enumerate(zip(v.labels, v.kinds, v.frequency_hz,
                                                        v.frequency_per_rev, strict=True))
         ],
@@ -193,7 +210,9 @@ def _from_record(rec: dict[str, Any]) -> VariantResult:
         int(rec["index"]), tuple(float(x) for x in rec["values"]), str(rec["status"]),
         rec["error"], float(rec["seconds"]), tuple(m["label"] for m in modes),
         tuple(m["kind"] for m in modes), tuple(float(m["frequency_hz"]) for m in modes),
-        tuple(m["frequency_per_rev"] for m in modes), str(rec["key"]), resumed=True)
+        tuple(m["frequency_per_rev"] for m in modes), str(rec["key"]), resumed=True,
+        error_bound=tuple(m["error_bound"] for m in modes)
+        if modes and all("error_bound" in m for m in modes) else ())
 
 
 def _previous(out: Path) -> tuple[dict[str, VariantResult], int | None]:
@@ -252,6 +271,7 @@ def run_sweep(
     resume: bool = False,
     on_progress: Callable[[int, int], None] | None = None,
     on_start: Callable[[Backend], None] | None = None,
+    estimate: bool = True,
 ) -> SweepResult:
     """Solve every variant of a grid (``vary``) or of Monte Carlo samples (``scatter``).
 
@@ -273,6 +293,8 @@ def run_sweep(
         resume: reuse finished variants of an earlier run in ``out``.
         on_progress: called with (variants done, total).
         on_start: called when the workers are up.
+        estimate: give every variant's normal modes their error bounds (the automatic mesh's
+            half and quarter solved too, `bladecli.cases.accuracy`); False: frequencies only.
 
     Raises:
         UsageError: grid and samples mixed or missing, a bad setting, an invalid variant,
@@ -303,7 +325,8 @@ def run_sweep(
         settings = tuple(resolved)
     variants: list[Variant] = build_variants(deck, settings, values, deck_label)
     tasks = [_Task(v.index, v.values, v.deck, count, elements,
-                   variant_key(deck_sha256, settings, v.values, count, elements, coriolis))
+                   variant_key(deck_sha256, settings, v.values, count, elements, coriolis,
+                               estimate), estimate)
              for v in variants]
     results: list[VariantResult | None] = [previous.get(t.key) for t in tasks]
     todo = [t for t, r in zip(tasks, results, strict=True) if r is None]

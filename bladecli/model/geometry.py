@@ -116,6 +116,22 @@ def rotation_matrix(theta: np.ndarray) -> np.ndarray:
     return eye + s0[..., None, None] * W + c1[..., None, None] * (W @ W)
 
 
+def rotation_increment(theta: np.ndarray) -> np.ndarray:
+    """``exp([theta x]) - I`` without its cancellation: sin(a)/a [theta x] + (1 - cos a)/a^2
+    [theta x]^2, accurate to a few eps of itself (not of 1) for small rotations.
+
+    Args:
+        theta: (..., 3) rotation vectors, rad (real or complex).
+
+    Returns:
+        (..., 3, 3).
+    """
+    a2 = np.einsum("...i,...i->...", theta, theta)
+    s0, c1, _ = _coefficients(a2)
+    W = skews(theta)
+    return s0[..., None, None] * W + c1[..., None, None] * (W @ W)
+
+
 def tangent_operator(theta: np.ndarray) -> np.ndarray:
     """Left (spatial) tangent operator T(theta) of the exponential map.
 

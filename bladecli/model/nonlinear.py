@@ -23,7 +23,12 @@ Residual (the equilibrium of every node's finite volume, ``r = h + F_ext = 0``, 
   ``p_k' = sum_i N_i'(xi_k) x_i / J_k`` (J_k = ds/dxi of the reference geometry) and
   ``theta_k = sum_i N_i(xi_k) theta_i``, ``R_k = exp([theta_k x]) R0_k``:
   ``eps = R_k^T p_k' - e_1`` and ``kappa = R0_k^T T(theta_k)^T theta_k'``                   (N1)
-  (T the tangent operator of `geometry.tangent_operator`; the reference state is strain free);
+  (T the tangent operator of `geometry.tangent_operator`; the reference state is strain free,
+  R0_k e_1 = X_k' the unit tangent of the reference axis). eps is evaluated as
+  ``R0_k^T (exp([theta_k x]) - I)^T X_k' + R_k^T u_k'`` (u the displacements): the same number
+  without the cancellation of two O(1) terms, whose round-off (eps |x| / h in p_k') times an
+  axial stiffness of 1e17 N (the BModes convention EA = 1e6 EI) was a force error of 1e4 N,
+  more than the tension outboard on fine meshes (issue 22);
 * internal loads (eq. 11): ``[F_k; M_k] = R_k D_k [eps; kappa]`` with D_k the section stiffness
   in the axis frame (twist included);                                                      (N2)
 * arms (eq. 7-8, §5.2 of the reference notes): node 1 receives F_I and (p_I - x_1) x F_I + M_I,
@@ -72,6 +77,7 @@ from bladecli.model.beam import XI_EVAL, shape_functions
 from bladecli.model.geometry import (
     Axis,
     rotation_and_tangent,
+    rotation_increment,
     rotation_matrix,
     skews,
     tangent_operator,
@@ -306,6 +312,37 @@ class NonlinearBlade:
                    eval_frames=eval_frames, jac=jac, D=D, bodies=bodies,
                    free=np.flatnonzero(keep))
 
+    @cached_property
+    def _ref_tangent(self) -> np.ndarray:
+        """(n_elements, 2, 3) unit tangent X_k' of the reference axis at the evaluation points
+        (R0_k e_1, the reference being strain free)."""
+        return (_DNE @ self.X[self.mesh.connectivity]) / self.jac[:, :, None]
+
+    def displacements(self, q: np.ndarray) -> np.ndarray:
+        """Node displacements of states q, hub frame, (B, n_nodes, 3): ``x - X`` of
+        `configuration` without the round-off of forming x."""
+        Q = q.reshape(q.shape[0], -1, NDOF)
+        u = Q[:, :, :3].copy()
+        u[:, 0] = Q[:, 0, :3] @ self.axis.cone.T
+        return u
+
+    def _axial_strain(self, tk: np.ndarray, Rk: np.ndarray, due: np.ndarray) -> np.ndarray:
+        """eps of eq. N1 at the evaluation points without cancellation (module docstring).
+
+        Args:
+            tk: (..., ne, 2, 3) rotation vectors of the evaluation points.
+            Rk: (..., ne, 2, 3, 3) their frames.
+            due: (..., ne, 2, 3) derivative of the displacements, u_k'.
+        """
+        E = rotation_increment(tk)
+        ref = (np.swapaxes(E, -1, -2) @ self._ref_tangent[..., None])
+        return ((self._eval_frames_T @ ref)[..., 0]
+                + (np.swapaxes(Rk, -1, -2) @ due[..., None])[..., 0])
+
+    def _element_displacements(self, xe: np.ndarray) -> np.ndarray:
+        """Element nodes' displacements from their positions (callers without the state)."""
+        return xe - self.X[self.mesh.connectivity]
+
     @property
     def n_dof(self) -> int:
         """Number of DOFs, free and fixed (6 per node)."""
@@ -357,7 +394,7 @@ class NonlinearBlade:
     # the residual
 
     def internal_loads(self, x: np.ndarray, theta: np.ndarray,
-                       preload: np.ndarray | None = None
+                       preload: np.ndarray | None = None, u: np.ndarray | None = None
                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Internal forces and moments at the evaluation points (eq. N1-N2).
 
@@ -365,17 +402,20 @@ class NonlinearBlade:
             x: (B, n_nodes, 3) node positions. theta: (B, n_nodes, 3) rotation vectors.
             preload: (n_elements, 2, 6) section loads (axis frame, N and N m) added to
                 D [eps; kappa]; for the predictor tangent of `bladecli.solvers.steady`.
+            u: (B, n_nodes, 3) the displacements (`displacements`); default x - X.
 
         Returns:
             F, M: (B, n_elements, 2, 3) internal force and moment (hub frame), and
             p: (B, n_elements, 2, 3) positions of the evaluation points.
         """
         conn = self.mesh.connectivity
-        return self._element_internal(x[:, conn], theta[:, conn], preload)
+        return self._element_internal(x[:, conn], theta[:, conn], preload,
+                                      ue=None if u is None else u[:, conn])
 
     def _element_internal(self, xe: np.ndarray, te: np.ndarray,
                           preload: np.ndarray | None = None,
-                          rotations: tuple[np.ndarray, np.ndarray] | None = None
+                          rotations: tuple[np.ndarray, np.ndarray] | None = None,
+                          ue: np.ndarray | None = None
                           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """`internal_loads` from the element nodes' positions and rotation vectors.
 
@@ -384,11 +424,13 @@ class NonlinearBlade:
             preload: see `internal_loads`.
             rotations: the evaluation points' frames R_k and curvatures kappa of ``te``
                 (`_rotations`) when already known (they do not depend on the positions).
+            ue: (B, n_elements, 3, 3) the nodes' displacements; default xe - X.
         """
         p = _NE @ xe  # (B, ne, 2, 3): sum_i N_i(xi_k) x_i
-        dp = (_DNE @ xe) / self.jac[None, :, :, None]
+        ue = self._element_displacements(xe) if ue is None else ue
+        due = (_DNE @ ue) / self.jac[None, :, :, None]
         Rk, kap = self._rotations(te) if rotations is None else rotations
-        eps = (np.swapaxes(Rk, -1, -2) @ dp[..., None])[..., 0] - _E1
+        eps = self._axial_strain(_NE @ te, Rk, due)
         strain = np.concatenate(np.broadcast_arrays(eps, kap), axis=-1)
         loads = (self.D @ strain[..., None])[..., 0]
         if preload is not None:
@@ -409,7 +451,8 @@ class NonlinearBlade:
 
     def element_loads(self, xe: np.ndarray, te: np.ndarray,
                       preload: np.ndarray | None = None,
-                      rotations: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+                      rotations: tuple[np.ndarray, np.ndarray] | None = None,
+                      ue: np.ndarray | None = None) -> np.ndarray:
         """Loads of the internal forces on the three finite volumes of every element (eq. N3).
 
         Args:
@@ -417,11 +460,12 @@ class NonlinearBlade:
                 (either may have B = 1 and broadcast).
             preload: see `internal_loads`.
             rotations: see `_element_internal`.
+            ue: the nodes' displacements (see `_element_internal`).
 
         Returns:
             (B, n_elements, 3, 6) force and moment on the volumes of nodes 1, 2, 3.
         """
-        F, M, p = self._element_internal(xe, te, preload, rotations)
+        F, M, p = self._element_internal(xe, te, preload, rotations, ue)
         FI, FII, MI, MII = F[:, :, 0], F[:, :, 1], M[:, :, 0], M[:, :, 1]
         pI, pII = p[:, :, 0], p[:, :, 1]
         h = np.empty((*F.shape[:2], 3, NDOF), dtype=np.result_type(F, p))
@@ -435,7 +479,8 @@ class NonlinearBlade:
         return h
 
     def element_tangent(self, xe: np.ndarray, te: np.ndarray,
-                        preload: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+                        preload: np.ndarray | None = None, ue: np.ndarray | None = None
+                        ) -> tuple[np.ndarray, np.ndarray]:
         """Analytic derivative of every element's loads (eq. N3) with respect to its nodes.
 
         The variation of eq. N1-N3 at each evaluation point k, with the spatial rotation
@@ -457,6 +502,7 @@ class NonlinearBlade:
         Args:
             xe, te: (n_elements, 3, 3) real positions and rotation vectors of the three nodes.
             preload: see `internal_loads`.
+            ue: (n_elements, 3, 3) the nodes' displacements; default xe - X.
 
         Returns:
             Ke: (n_elements, 18, 18) d h / d (x_a, theta_a, x_b, theta_b, x_c, theta_c), rows
@@ -472,7 +518,8 @@ class NonlinearBlade:
         p = _NE @ xe
         dp = (_DNE @ xe) / self.jac[:, :, None]
         kap = (E0T @ (np.swapaxes(Tk, -1, -2) @ dtk[..., None]))[..., 0]
-        eps = (np.swapaxes(Rk, -1, -2) @ dp[..., None])[..., 0] - _E1
+        ue = self._element_displacements(xe) if ue is None else ue
+        eps = self._axial_strain(tk, Rk, (_DNE @ ue) / self.jac[:, :, None])
         loads = (self.D @ np.concatenate([eps, kap], axis=-1)[..., None])[..., 0]
         if preload is not None:
             loads = loads + preload
@@ -534,7 +581,7 @@ class NonlinearBlade:
         single = q.ndim == 1
         q = q[None] if single else q
         x, theta, R = self.configuration(q)
-        r = self.node_loads(x, theta, R, omega2, preload)
+        r = self.node_loads(x, theta, R, omega2, preload, u=self.displacements(q))
         # root: forces in the coned frame, moments on the hinge angles, springs
         C = self.axis.cone
         a = q[:, 3:6]
@@ -548,15 +595,20 @@ class NonlinearBlade:
         return out[0] if single else out
 
     def node_loads(self, x: np.ndarray, theta: np.ndarray, R: np.ndarray,
-                   omega2: float, preload: np.ndarray | None = None) -> np.ndarray:
+                   omega2: float, preload: np.ndarray | None = None,
+                   u: np.ndarray | None = None) -> np.ndarray:
         """Internal (eq. N3) plus centrifugal (eq. N4) loads on every node, hub frame.
+
+        Args:
+            u: (B, n_nodes, 3) the displacements (`displacements`); default x - X.
 
         Returns:
             (B, n_nodes, 6) force and moment about the node.
         """
         B = x.shape[0]
         conn = self.mesh.connectivity
-        h = self.element_loads(x[:, conn], theta[:, conn], preload)
+        h = self.element_loads(x[:, conn], theta[:, conn], preload,
+                               ue=None if u is None else u[:, conn])
         r = np.zeros((B, self.mesh.n_nodes, NDOF), dtype=h.dtype)
         np.add.at(r, (slice(None), conn.ravel()), h.reshape(B, -1, NDOF))
         if omega2 != 0.0:
@@ -582,7 +634,7 @@ class NonlinearBlade:
             (n_elements, 2, 6) force and moment in the current axis frames, N and N m.
         """
         x, theta, _ = self.configuration(q[None])
-        F, M, _ = self.internal_loads(x, theta)
+        F, M, _ = self.internal_loads(x, theta, u=self.displacements(q[None]))
         Rk = self._eval_rotations(theta[0])
         return np.concatenate([np.einsum("ekji,ekj->eki", Rk, F[0]),
                                np.einsum("ekji,ekj->eki", Rk, M[0])], axis=-1)
@@ -651,7 +703,8 @@ class NonlinearBlade:
         x, theta = x[0], theta[0]
         conn = self.mesh.connectivity
         nn = self.mesh.n_nodes
-        Ke, h = self.element_tangent(x[conn], theta[conn], preload)
+        u = self.displacements(q[None])[0]
+        Ke, h = self.element_tangent(x[conn], theta[conn], preload, ue=u[conn])
         M0 = h[0, 0, 3:].copy()  # the root node's moment
         Kn = np.zeros((nn, NDOF, NDOF))
         if omega2 != 0.0:

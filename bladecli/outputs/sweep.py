@@ -24,14 +24,18 @@ def _num(value: float | None) -> str:
 
 def sweep_csv_text(result: SweepResult) -> str:
     """``sweep.csv``: one row per variant: index, the values of every setting, status, error,
-    and the frequency (Hz) of every mode label (empty where a variant has no such mode)."""
+    the frequency (Hz) of every mode label (empty where a variant has no such mode) and, with
+    the estimate, the relative error bound of every label (``<label>_bound``)."""
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
+    bounds = any(v.error_bound for v in result.variants)
     w.writerow(["variant", *(s.column for s in result.settings), "status", "error",
-                *(f"{label}_hz" for label in result.labels)])
+                *(f"{label}_hz" for label in result.labels),
+                *((f"{label}_bound" for label in result.labels) if bounds else ())])
     for v in result.variants:
         w.writerow([v.index, *(_num(x) for x in v.values), v.status, v.error or "",
-                    *(_num(v.frequency_of(label)) for label in result.labels)])
+                    *(_num(v.frequency_of(label)) for label in result.labels),
+                    *((_num(v.bound_of(label)) for label in result.labels) if bounds else ())])
     return buf.getvalue()
 
 

@@ -400,10 +400,11 @@ def tip_rotation(blade: NonlinearBlade, state: SteadyState) -> np.ndarray:
 def steady_result(blade: NonlinearBlade, state: SteadyState) -> SteadyResult:
     """The report of a solved steady state (`bladecli.results.SteadyResult`, hub frame)."""
     x, theta, R = blade.configuration(state.q[None])
-    loads = blade.node_loads(x, theta, R, state.omega_rad_s**2)[0, 0]
+    u = blade.displacements(state.q[None])
+    loads = blade.node_loads(x, theta, R, state.omega_rad_s**2, u=u)[0, 0]
     return SteadyResult(
         kind="nonlinear", rpm=rad_s_to_rpm(state.omega_rad_s), omega_rad_s=state.omega_rad_s,
-        span=blade.mesh.span, position=x[0], displacement=x[0] - blade.X, rotation=theta[0],
+        span=blade.mesh.span, position=x[0], displacement=u[0], rotation=theta[0],
         root_force=loads[:3], root_moment=loads[3:], iterations=state.iterations,
         residual=state.residual)
 
