@@ -91,6 +91,7 @@ def to_spec(deck: Deck, *, elements: int | None = None) -> BladeSpec:
         masses=masses,
         lumping=deck.mesh.lumping,
         precone_deg=deck.rotor.precone,
+        precone_origin=deck.rotor.precone_origin,
         steady_state=deck.physics.steady_state,
         coriolis=deck.physics.coriolis,
         root_dampers=dampers,

@@ -352,6 +352,12 @@ structure in both. `blade schema` prints the JSON Schema of the deck, for editor
 * **Axes** are the paper's: x radial along the blade, y in the plane of rotation (lag), z
   parallel to the rotation axis (flap). Root DOFs are named ux, uy, uz (displacements) and
   rx, ry, rz (rotations).
+* **Hub geometry**: with `rotor.precone_origin: apex` (the default, ElastoDyn's and BModes'
+  convention) the precone starts at the rotor apex and `root_radius` and `radius` are measured
+  along the coned pitch axis; with `root` (helicopter hubs, MBDyn hub arms) `root_radius` is a
+  hub arm in the rotor plane and the precone starts at the blade root, at the hinges. Either
+  way the blade length is L = radius - root_radius, and at zero precone the two are the same
+  ([theory](theory.md#coned-prebent-and-swept-blades-the-steady-state)).
 * **Strict keys**: an unknown key is an error, with a "did you mean" hint; a key given twice
   is an error.
 * **Numbers** must be numbers: quoted numbers and booleans are rejected, integers are accepted

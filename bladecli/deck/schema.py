@@ -224,7 +224,9 @@ class Rotor(_DeckModel):
         gt=0,
         description=(
             "Rotation axis to blade tip, m, measured along the (coned) pitch axis from the "
-            "rotor apex, as BModes' `radius` and ElastoDyn's `TipRad`"
+            "rotor apex, as BModes' `radius` and ElastoDyn's `TipRad` (with `precone_origin: "
+            "root`: root_radius plus the blade length); the blade length is radius - "
+            "root_radius"
         ),
     )
     root_radius: Number = Field(
@@ -232,7 +234,8 @@ class Rotor(_DeckModel):
         ge=0,
         description=(
             "Rotation axis to blade root (hinge offset or hub radius), m, along the (coned) "
-            "pitch axis from the rotor apex; must be < radius"
+            "pitch axis from the rotor apex (with `precone_origin: root`: the hub arm, in the "
+            "rotor plane); must be < radius"
         ),
     )
     rpm: Number = Field(ge=0, description="Nominal rotor speed, rev/min; defines 1/rev")
@@ -255,6 +258,16 @@ class Rotor(_DeckModel):
             "Precone, deg: the pitch axis rises out of the rotor plane by this angle toward +z, "
             "the direction of the rotor's angular velocity (same sign as ElastoDyn's "
             "`PreCone` and BModes' `precone`); default 0"
+        ),
+    )
+    precone_origin: Literal["apex", "root"] = Field(
+        default="apex",
+        description=(
+            "Where the precone starts, no unit: `apex` (default; ElastoDyn and BModes: the "
+            "blade root lies root_radius along the coned pitch axis from the rotor apex) or "
+            "`root` (hingeless and articulated helicopter hubs, MBDyn hub arms: a hub arm of "
+            "root_radius in the rotor plane, the precone starting at the blade root, where the "
+            "hinges are). The same at zero precone"
         ),
     )
 

@@ -14,12 +14,21 @@ Frames (all right-handed, SI):
 
 The reference axis (the line of the node positions) is, in the coned root frame,
 
-    X_c(s) = (root_radius + s L, sweep(s), prebend(s)),   X = C X_c                       (G1)
+    X_c(s) = (r_c + s L, sweep(s), prebend(s)),   X = X_o + C X_c                         (G1)
 
 with s the span fraction (measured along the straight pitch axis, not along the curve), L the
 blade length ``radius - root_radius`` and the offsets linear between the rows of the table.
-Both radii are measured along the pitch axis from the rotor apex, as BModes' ``radius`` and
-``hub_rad`` and ElastoDyn's ``TipRad`` and ``HubRad``. Section properties are per unit arc
+Where the precone starts (``precone_origin``, `PRECONE_ORIGINS`) sets the origin X_o of the
+coned root frame and the distance r_c of the root along its pitch axis:
+
+* ``apex`` (ElastoDyn, BModes): X_o = 0, r_c = root_radius. Both radii are measured along the
+  coned pitch axis from the rotor apex, as BModes' ``radius`` and ``hub_rad`` and ElastoDyn's
+  ``TipRad`` and ``HubRad``; the root lies at in-plane radius root_radius cos b_p.
+* ``root`` (hingeless and articulated helicopter hubs, MBDyn hub arms): X_o = (root_radius, 0,
+  0), r_c = 0. A hub arm of root_radius in the rotor plane, the precone starting at the blade
+  root (the hinges), which lies at in-plane radius root_radius.
+
+At zero precone (C = I) both give the same points, bit for bit. Section properties are per unit arc
 length: the arc length per span length is ``|dX_c/ds| / L = sqrt(1 + sweep'^2 + prebend'^2)``
 with the offsets' slopes per metre of pitch axis, constant between rows.
 
@@ -31,16 +40,23 @@ complex-step derivative of the residual (`bladecli.model.nonlinear`).
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
+from bladecli.errors import ModelError
 from bladecli.model.spec import BladeSpec
 
 KINK_RAD = 0.02
 """A change of slope of the reference axis larger than this (rad, about 1.1 deg) at a row of the
 table is a kink, made an element boundary (a swept tip); smaller ones (a smooth prebend sampled
 at many rows) are left inside elements, whose quadratic geometry follows them to second order."""
+
+PRECONE_ORIGINS = ("apex", "root")
+"""Where the precone starts (``BladeSpec.precone_origin``): at the rotor apex, the root
+``root_radius`` along the coned pitch axis, or at the blade root, ``root_radius`` out along a hub
+arm in the rotor plane (eq. G1)."""
 
 _SERIES_A2 = 1e-2
 """Below this |theta . theta| the Rodrigues coefficients are evaluated by their power series."""
@@ -192,9 +208,12 @@ class Axis:
     Attributes:
         span: (k,) span fractions of the table rows.
         offsets: (k, 2) sweep (y) and prebend (z) at the rows, m.
-        root_radius: distance of the root from the apex along the pitch axis, m.
+        root_radius: r_c, distance of the root from the coned root frame's origin along the
+            pitch axis, m: the spec's root_radius (``apex``) or 0 (``root``).
         length: blade length along the pitch axis, m.
         cone: (3, 3) coned root frame -> hub frame.
+        origin: (3,) X_o, the coned root frame's origin in the hub frame, m: 0 (``apex``) or
+            the hub arm (root_radius, 0, 0) (``root``).
     """
 
     span: np.ndarray
@@ -202,18 +221,32 @@ class Axis:
     root_radius: float
     length: float
     cone: np.ndarray
+    origin: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(3))
 
     @classmethod
     def of(cls, spec: BladeSpec) -> Axis:
-        """The reference axis of a blade spec (straight when it has no offsets)."""
+        """The reference axis of a blade spec (straight when it has no offsets).
+
+        Raises:
+            ModelError: an unknown ``precone_origin``.
+        """
         t = spec.sections
         sweep = np.asarray(t.sweep, dtype=float)
         prebend = np.asarray(t.prebend, dtype=float)
+        if spec.precone_origin not in PRECONE_ORIGINS:
+            raise ModelError(
+                f"blade {spec.name!r}: precone_origin must be one of "
+                f"{', '.join(PRECONE_ORIGINS)}, got {spec.precone_origin!r}"
+            )
+        arm = spec.precone_origin == "root"
+        r_c = 0.0 if arm else float(spec.root_radius)
+        origin = np.array([float(spec.root_radius) if arm else 0.0, 0.0, 0.0])
         return cls(np.asarray(t.span, dtype=float), np.stack([sweep, prebend], axis=1),
-                   float(spec.root_radius), float(spec.length), cone_rotation(spec.precone_deg))
+                   r_c, float(spec.length), cone_rotation(spec.precone_deg), origin)
 
     def coned(self, s: np.ndarray) -> np.ndarray:
-        """Points of the axis in the coned root frame, (k, 3) m, at span fractions s (k,)."""
+        """Points of the axis in the coned root frame (from its origin X_o), (k, 3) m, at span
+        fractions s (k,)."""
         s = np.asarray(s, dtype=float)
         out = np.empty((s.size, 3))
         out[:, 0] = self.root_radius + s * self.length
@@ -226,7 +259,7 @@ class Axis:
 
     def points(self, s: np.ndarray) -> np.ndarray:
         """Points of the axis in the hub frame, (k, 3) m (eq. G1)."""
-        return self.coned(s) @ self.cone.T
+        return self.coned(s) @ self.cone.T + self.origin
 
     def slopes(self) -> np.ndarray:
         """(k - 1, 2) slopes d(sweep, prebend)/d(pitch-axis length) of each piece between rows.

@@ -115,7 +115,9 @@ class BladeSpec:
     Attributes:
         name: human-readable name of the blade.
         radius: rotation axis to blade tip, m.
-        root_radius: rotation axis to blade root (hinge offset or hub radius), m.
+        root_radius: rotation axis to blade root (hinge offset or hub radius), m: along the
+            coned pitch axis from the apex, or the hub arm in the rotor plane
+            (``precone_origin``).
         rpm: nominal rotor speed, rev/min; defines 1/rev.
         root_fixed: six booleans (ux, uy, uz, rx, ry, rz): True where the root DOF is fixed.
         root_springs: six root spring stiffnesses (N/m or N m/rad) acting on free root DOFs.
@@ -129,6 +131,11 @@ class BladeSpec:
             of an element, the paper's split) or ``"simpson"`` (Simpson's rule on each element,
             1/6 : 2/3 : 1/6). See `bladecli.model.inertia`.
         precone_deg: precone of the pitch axis out of the rotor plane toward +z, degrees.
+        precone_origin: where the precone starts (`bladecli.model.geometry.PRECONE_ORIGINS`,
+            eq. G1): ``"apex"`` (ElastoDyn, BModes: the root lies root_radius along the coned
+            pitch axis from the rotor apex) or ``"root"`` (a hub arm of root_radius in the
+            rotor plane, the precone starting at the blade root). The blade length is
+            radius - root_radius either way.
         steady_state: ``"auto"``, ``"linear"`` or ``"nonlinear"`` (`STEADY_STATES`): the state
             the modes are linearised about (see `bladecli.model.nonlinear`).
         coriolis: include the Coriolis (gyroscopic) forces of the rotating frame
@@ -154,6 +161,7 @@ class BladeSpec:
     masses: tuple[PointMass, ...] = field(default_factory=tuple)
     lumping: str = "finite-volume"
     precone_deg: float = 0.0
+    precone_origin: str = "apex"
     steady_state: str = "auto"
     align_rows: bool = False
     coriolis: bool = False

@@ -210,9 +210,12 @@ def test_json_schema_is_the_contract() -> None:
         "prebend",
         "sweep",
     }
-    # issue 13 added the precone, the reference-axis offsets and physics.steady_state
+    # issue 13 added the precone, the reference-axis offsets and physics.steady_state;
+    # issue 22 the precone's origin, apex or root
     assert set(defs["Rotor"]["properties"]) == {"radius", "root_radius", "rpm", "root", "pitch",
-                                                "precone"}
+                                                "precone", "precone_origin"}
+    assert defs["Rotor"]["properties"]["precone_origin"]["enum"] == ["apex", "root"]
+    assert defs["Rotor"]["properties"]["precone_origin"]["default"] == "apex"
     assert set(defs["Physics"]["properties"]) == {"steady_state", "coriolis",
                                                   "structural_damping"}
     # issue 15 added Coriolis, root dampers and structural damping

@@ -318,6 +318,15 @@ def test_unknown_root_name(tmp_path: Path) -> None:
     assert "'hingeless' or 'articulated'" in message
 
 
+@pytest.mark.parametrize("value", ["hub", "Root", "0", "true"])
+def test_unknown_precone_origin(tmp_path: Path, value: str) -> None:
+    message = _bad_yaml(tmp_path, "  root: articulated\n",
+                        f"  root: articulated\n  precone_origin: {value}\n")
+    assert "rotor.precone_origin (line 7)" in message
+    assert "must be 'apex' or 'root'" in message
+    assert "\n" not in message.strip()
+
+
 def test_root_of_wrong_type(tmp_path: Path) -> None:
     message = _bad_yaml(tmp_path, "  root: articulated\n", "  root: 3\n")
     assert "rotor.root (line 6)" in message
