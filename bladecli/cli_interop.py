@@ -267,7 +267,11 @@ def export_elastodyn(
         blade_file = _blade_file(patch) if patch is not None else None
         original = _read_patch(blade_file) if blade_file is not None else None
         result = run_modes(d, rpm=rpm, count=count, elements=elements)
-        export = ed.elastodyn_shapes(result, root_fixed=to_spec(d).root_fixed, deck=str(deck))
+        spec = to_spec(d)
+        hub = ed.elastodyn_hub(spec.root_radius, spec.length, spec.precone_deg,
+                               spec.precone_origin)
+        export = ed.elastodyn_shapes(result, root_fixed=spec.root_fixed, deck=str(deck),
+                                     hub=hub)
         folder = Path("results") / deck.stem
         if out is None:
             out = folder / (
@@ -299,6 +303,8 @@ def export_elastodyn(
         _print_export(export)
     for warning in export.warnings:
         _err.print(f"warning: {warning}", markup=False)
+    for note in export.notes:
+        _err.print(f"note: {note}", markup=False)
     if not json_out:
         _out.print("wrote " + ", ".join(str(p) for p in written))
 

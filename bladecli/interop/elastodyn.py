@@ -166,6 +166,60 @@ class ShapeExport:
 
 
 @dataclass(frozen=True)
+class ElastoDynHub:
+    """The ElastoDyn main-file values of a deck's hub, for which its shapes hold.
+
+    ElastoDyn (as BModes) measures ``HubRad`` and ``TipRad`` along the coned blade axis from the
+    rotor apex (the deck's ``precone_origin: apex``). A deck with ``precone_origin: root`` (a hub
+    arm e in the rotor plane, the precone starting at the root) has its root at in-plane radius
+    e, height 0; ElastoDyn's root at HubRad = e / cos b_p is at the same in-plane radius, e tan
+    b_p along the shaft: the same blade, moved along the rotation axis, which neither the
+    centrifugal nor the Coriolis forces see, so the shapes are exactly those of that ElastoDyn
+    rotor (tests/verification/test_precone_origin.py checks the two decks' modes agree to
+    round-off).
+
+    Attributes:
+        hub_rad_m: ``HubRad``, m.
+        tip_rad_m: ``TipRad`` = HubRad + blade length, m.
+        precone_deg: ``PreCone(1)``, deg (the deck's precone, same sign).
+        precone_origin: the deck's ``rotor.precone_origin``.
+        note: for a ``root`` deck with precone, the conversion in words; else ``""``.
+    """
+
+    hub_rad_m: float
+    tip_rad_m: float
+    precone_deg: float
+    precone_origin: str
+    note: str = ""
+
+
+def elastodyn_hub(root_radius: float, length: float, precone_deg: float,
+                  precone_origin: str) -> ElastoDynHub:
+    """ElastoDyn's ``HubRad``, ``TipRad`` and ``PreCone(1)`` of a deck's hub (`ElastoDynHub`).
+
+    Args:
+        root_radius: the deck's ``rotor.root_radius``, m.
+        length: blade length radius - root_radius, m.
+        precone_deg: ``rotor.precone``, deg.
+        precone_origin: ``rotor.precone_origin``, ``"apex"`` or ``"root"``.
+    """
+    if precone_origin != "root" or precone_deg == 0.0:
+        return ElastoDynHub(root_radius, root_radius + length, precone_deg, precone_origin)
+    b = np.deg2rad(precone_deg)
+    hub = root_radius / float(np.cos(b))
+    shift = root_radius * float(np.tan(b))
+    note = (
+        f"rotor.precone_origin is root (a hub arm of {root_radius:g} m in the rotor plane), "
+        "ElastoDyn measures HubRad and TipRad along the coned blade axis from the apex: these "
+        f"shapes are those of the ElastoDyn rotor with HubRad = root_radius / cos(precone) = "
+        f"{hub:.9g} m, TipRad = HubRad + {length:g} m = {hub + length:.9g} m, PreCone(1) = "
+        f"{precone_deg:g} deg (the same blade, its roots {shift:.6g} m further along the shaft "
+        "than the deck's, which the modes do not see); set them in the main file"
+    )
+    return ElastoDynHub(hub, hub + length, precone_deg, precone_origin, note)
+
+
+@dataclass(frozen=True)
 class ElastoDynExport:
     """The three ElastoDyn shapes of one blade at one rotor speed.
 
@@ -178,6 +232,8 @@ class ElastoDynExport:
             they are about the steady deflected state of a coned or curved blade, in its own
             local frames (flap and edge normal to the deflected axis), over the span fraction
             along the pitch axis. Written in the fragment's header line and the fit report.
+        hub: the ElastoDyn main-file hub of the shapes (`elastodyn_hub`), or None when not
+            known; written in the fit report.
     """
 
     name: str
@@ -185,6 +241,12 @@ class ElastoDynExport:
     elements: int
     shapes: tuple[ShapeExport, ...]
     frame: str = ""
+    hub: ElastoDynHub | None = None
+
+    @property
+    def notes(self) -> tuple[str, ...]:
+        """What the user must carry over to the ElastoDyn main file (the hub's conversion)."""
+        return (self.hub.note,) if self.hub is not None and self.hub.note else ()
 
     @property
     def warnings(self) -> tuple[str, ...]:
@@ -193,7 +255,8 @@ class ElastoDynExport:
 
 
 def elastodyn_shapes(
-    result: ModesResult, *, root_fixed: tuple[bool, ...], deck: str = "deck"
+    result: ModesResult, *, root_fixed: tuple[bool, ...], deck: str = "deck",
+    hub: ElastoDynHub | None = None,
 ) -> ElastoDynExport:
     """Fit the three ElastoDyn mode shapes to computed modes.
 
@@ -201,6 +264,7 @@ def elastodyn_shapes(
         result: modes of the blade (at least 1F, 2F and 1L among them).
         root_fixed: the blade's root condition (ux, uy, uz, rx, ry, rz); must be all fixed.
         deck: deck path or name for messages.
+        hub: the ElastoDyn hub of the deck (`elastodyn_hub`), carried into the report.
 
     Returns:
         The fitted shapes with their quality and warnings.
@@ -250,7 +314,7 @@ def elastodyn_shapes(
     if result.steady is not None and result.steady.kind == "nonlinear":
         frame = ("about the steady deflected state, in the blade's own local frames, over the "
                  "span fraction along the pitch axis")
-    return ElastoDynExport(result.name, result.rpm, result.elements, tuple(out), frame)
+    return ElastoDynExport(result.name, result.rpm, result.elements, tuple(out), frame, hub)
 
 
 def _warnings(
@@ -409,6 +473,13 @@ def export_document(export: ElastoDynExport, *, deck: str, output: str) -> dict[
         "rpm": export.rpm,
         "elements": export.elements,
         "frame": export.frame or "straight radial blade",
+        **({} if export.hub is None else {"hub": {
+            "HubRad": export.hub.hub_rad_m,
+            "TipRad": export.hub.tip_rad_m,
+            "PreCone(1)": export.hub.precone_deg,
+            "precone_origin": export.hub.precone_origin,
+            "note": export.hub.note,
+        }}),
         "thresholds": {
             "dominance_min": DOMINANCE_MIN,
             "torsion_max": TORSION_MAX,

@@ -171,6 +171,50 @@ def test_export_elastodyn_fragment(tmp_path: Path) -> None:
     assert "BldFl1Sh" in res.output and "R^2" in res.output
 
 
+def _coned_hingeless(tmp_path: Path, name: str, origin: str, root_radius: float) -> Path:
+    """decks/coned-hingeless.yaml with the given precone origin and root radius (same length)."""
+    text = (ROOT / "decks" / "coned-hingeless.yaml").read_text(encoding="utf-8")
+    for old, new in (("  radius: 5.25 ", f"  radius: {root_radius + 4.95!r} "),
+                     ("  root_radius: 0.3 ", f"  root_radius: {root_radius!r} "),
+                     ("  precone: 2.5 ", f"  precone_origin: {origin}\n  precone: 2.5 ")):
+        assert old in text
+        text = text.replace(old, new, 1)
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def test_export_elastodyn_of_a_hub_arm_deck_converts_the_hub(tmp_path: Path) -> None:
+    """``precone_origin: root``: the report gives ElastoDyn's HubRad = e / cos(precone) and
+    TipRad = HubRad + L, with a note on stderr; the shapes are those of the apex deck with
+    that HubRad (the same blade moved along the shaft: modes equal to round-off, ~1e-9 here,
+    so the written 6-decimal coefficients agree to one unit of the last place)."""
+    import numpy as np
+
+    e, bp = 0.3, np.deg2rad(2.5)
+    docs = {}
+    for origin, radius in (("root", e), ("apex", e / np.cos(bp))):
+        deck = _coned_hingeless(tmp_path, f"{origin}.yaml", origin, float(radius))
+        out = tmp_path / f"{origin}.dat"
+        res = runner.invoke(app, ["export", "elastodyn", str(deck), "-o", str(out), "--no-plot"])
+        assert res.exit_code == 0, res.output
+        docs[origin] = (json.loads((tmp_path / f"{origin}_fit.json").read_text()), res.output)
+    root, root_output = docs["root"]
+    apex, apex_output = docs["apex"]
+    hub = root["hub"]
+    assert hub["precone_origin"] == "root"
+    assert hub["HubRad"] == pytest.approx(e / np.cos(bp), rel=1e-12)
+    assert hub["TipRad"] == pytest.approx(e / np.cos(bp) + 4.95, rel=1e-12)
+    assert hub["PreCone(1)"] == 2.5
+    assert "note: rotor.precone_origin is root" in root_output and "HubRad" in root_output
+    assert apex["hub"]["note"] == "" and "note:" not in apex_output
+    assert apex["hub"]["HubRad"] == pytest.approx(hub["HubRad"], rel=1e-15)
+    for a, b in zip(root["shapes"], apex["shapes"], strict=True):
+        assert a["frequency_hz"] == pytest.approx(b["frequency_hz"], rel=1e-8)
+        for power, value in a["coefficients"].items():
+            assert abs(value - b["coefficients"][power]) <= 1.5e-6
+
+
 def test_export_elastodyn_patch(tmp_path: Path) -> None:
     original = DATA / "elastodyn" / "synthetic_blade.dat"
     before = original.read_bytes()
