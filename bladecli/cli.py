@@ -355,8 +355,9 @@ def check(deck: DeckArg) -> None:
     )
     if summary.steady_state == "nonlinear":
         _out.print(
-            f"  precone {d.rotor.precone:g} deg; modes about the nonlinear steady state "
-            "(physics.steady_state)"
+            f"  precone {d.rotor.precone:g} deg from the "
+            f"{'rotor apex' if d.rotor.precone_origin == 'apex' else 'blade root (hub arm)'}; "
+            "modes about the nonlinear steady state (physics.steady_state)"
         )
 
 

@@ -19,7 +19,7 @@ import numpy as np
 
 from bladecli.deck.convert import to_spec
 from bladecli.deck.load import load_deck
-from bladecli.model.assembly import assemble
+from bladecli.model.assembly import BladeModel, assemble
 from bladecli.model.derivatives import Parameter, perturbed_spec, reference_value
 from bladecli.model.spec import BladeSpec, uniform_spec
 from bladecli.results import FanPlotResult, ModesResult, TailorResult
@@ -382,6 +382,83 @@ def run_coriolis_hinges() -> Outcome:
                 cases.append(_abs("coriolis-hinges", f"{label} Re s / |s|, {tag}", 0.0,
                                   s.real / abs(s), 1e-12, "-"))
     return Outcome(tuple(cases))
+
+
+def run_hub_arm_hinges() -> Outcome:
+    """``rotor.precone_origin: root`` (issue 22): a hub arm e in the rotor plane, the precone
+    starting at the hinges; coning, both frequencies, tip height and, with Coriolis forces and
+    a lag damper, the roots of the quartic. The apex convention with the same root_radius puts
+    the hinges at in-plane radius e cos b_p: an informative table shows the difference."""
+    from bladecli.model.nonlinear import NonlinearBlade
+    from bladecli.model.quadratic import steady_quadratic
+    from bladecli.solvers.complex_modes import complex_modes
+    from bladecli.solvers.steady import SteadyState, modal_model, solve_steady
+
+    e, L, m, W, bp_deg = 0.3, 5.0, 10.0, 30.0, 8.0
+    I = m * L**3 / 3.0
+    kb, kz = I * W**2 / 2.0, I * W**2 / 4.0
+    bp = np.deg2rad(bp_deg)
+    c = 2.0 * 0.1 * np.sqrt(I * kz)
+
+    def solved(origin: str, damper: float, coriolis: bool) -> tuple[NonlinearBlade, SteadyState,
+                                                                   BladeModel]:
+        spec = dataclasses.replace(
+            uniform_spec(length=L, root_radius=e, m=m, EIy=1e11, EIz=1e11, GJ=1e11, EA=1e12,
+                         GA=1e12, Jx=1e-3, Jy=0.0, Jz=0.0, root="articulated", elements=20),
+            precone_deg=bp_deg, precone_origin=origin,
+            root_springs=(0.0, 0.0, 0.0, 0.0, kb, kz),
+            root_dampers=(0.0, 0.0, 0.0, 0.0, 0.0, damper), coriolis=coriolis)
+        blade = NonlinearBlade.of(spec)
+        state = solve_steady(blade, W)
+        return blade, state, modal_model(blade, state)
+
+    cases, rows = [], []
+    tag = f"hub arm {e:g} m, precone {bp_deg:g} deg"
+    for origin, radius in (("root", e), ("apex", e * np.cos(bp))):
+        blade, state, model = solved(origin, 0.0, False)
+        r = modes(model, rpm=rad_s_to_rpm(W), count=2)
+        x, _, _ = blade.configuration(state.q[None])
+        b0 = bp - float(state.q[4])  # positive ry turns the blade down
+        ours = (b0, r.by_label("1F").omega_rad_s, r.by_label("1L").omega_rad_s,
+                float(x[0, -1, 2] - x[0, 0, 2]))
+        ref_b0, wb, wz = coned_hinge_closed_form(radius, L, m, bp, W, kb, kz)
+        if origin == "root":
+            refs = (ref_b0, wb, wz, L * np.sin(ref_b0))
+            for (name, unit), ref, value in zip(
+                    (("coning b0", "rad"), ("flap 1F", "rad/s"), ("lag 1L", "rad/s"),
+                     ("tip height L sin b0", "m")), refs, ours, strict=True):
+                cases.append(_rel("hub-arm-hinges", f"{name}, {tag}", ref, value,
+                                  data.CLOSED_FORM_RTOL, unit))
+        _, _, wz_o = coned_hinge_closed_form(
+            e * np.cos(bp) if origin == "root" else e, L, m, bp, W, kb, kz)
+        rows.append((origin, f"{radius:.4f}", f"{np.rad2deg(ours[0]):.4f}", f"{ours[1]:.4f}",
+                     f"{ours[2]:.4f}", f"{100 * (ours[2] / wz - 1):+.3f}%",
+                     f"{100 * (ours[2] / wz_o - 1):+.3f}%"))
+    table = InfoTable(
+        "The two origins with root_radius 0.3 m (model, 20 elements): hinges at in-plane "
+        "radius e (root) or e cos b_p (apex); 1L against the closed form with its own hinge "
+        "radius and with the other origin's",
+        ("precone_origin", "in-plane hinge radius, m", "b0, deg", "1F, rad/s", "1L, rad/s",
+         "1L vs own", "1L vs other"), tuple(rows))
+    b0, wb, wz = coned_hinge_closed_form(e, L, m, bp, W, kb, kz)
+    for damper in (0.0, c):
+        blade, state, model = solved("root", damper, True)
+        res = complex_modes(steady_quadratic(blade, state.q, model), rpm=rad_s_to_rpm(W),
+                            count=3)
+        coef = np.polymul([I, 0.0, I * wb**2], [I, damper, I * wz**2]) + np.array(
+            [0.0, 0.0, (2 * W * I * np.sin(b0)) ** 2, 0.0, 0.0])
+        roots = np.roots(coef)
+        roots = roots[roots.imag > 0]
+        roots = roots[np.argsort(np.abs(roots))]
+        ctag = f"Coriolis, lag damper {'10%' if damper else '0'}"
+        for label, root in (("1L", roots[0]), ("1F", roots[1])):
+            s_ = res.by_label(label).eigenvalue
+            cases.append(_rel("hub-arm-hinges", f"{label} |Im s|, {ctag}", root.imag, s_.imag,
+                              data.CLOSED_FORM_RTOL, "rad/s"))
+            if damper:
+                cases.append(_rel("hub-arm-hinges", f"{label} Re s, {ctag}", root.real,
+                                  s_.real, data.CLOSED_FORM_RTOL, "1/s"))
+    return Outcome(tuple(cases), tables=(table,))
 
 
 def run_straight_limit() -> Outcome:
@@ -757,6 +834,21 @@ PROBLEMS: tuple[Problem, ...] = (
             "tests/verification/test_complex_modes.py); without the damper Re s / |s| at "
             "round-off, 1e-12 (the system is gyroscopic and conservative).", True,
             run_coriolis_hinges),
+    Problem("hub-arm-hinges", "Rigid blade on a hub arm: precone from the hinges "
+            "(precone_origin: root)",
+            "Closed form of issue 22 for a rigid uniform blade on flap and lag hinge springs "
+            "(flap inboard of lag) at the end of a hub arm e = 0.3 m in the rotor plane, the "
+            "precone 8 deg (the springs' neutral) starting there; L = 5 m, W = 30 rad/s, "
+            "k_b = I W^2/2, k_z = I W^2/4: equilibrium kb (b0 - bp) + W^2 sin b0 (e S1 + "
+            "I cos b0) = 0, w_b^2 = K_b/I, w_z^2 = K_z/I, tip height L sin b0; with Coriolis "
+            "forces (I s^2 + K_b)(I s^2 + c s + K_z) + G^2 s^2 = 0, G = 2 W I sin b0, lag "
+            "damper 0 and 10% of critical.",
+            "0.1%: the lumped inertia about the hinge of 20 elements is within ~2e-4 of "
+            "m L^3/3, the blade's elasticity (EI = 1e11 N m^2) adds ~1e-5 (with the model's "
+            "own I and S1 the agreement is 1e-8, tests/verification/test_precone_origin.py). "
+            "The table shows the apex convention with the same root_radius: it follows its "
+            "own closed form (hinges at e cos b_p) to 1e-4 and is 0.13% off the hub arm's on "
+            "1L.", True, run_hub_arm_hinges),
     Problem("straight-limit", "Steady-state model of a straight blade = linear model",
             "The nonlinear steady-state model of the Wright blade (lambda = 12) against the "
             "paper's linear model: they differ only by the stretch of the blade.",
