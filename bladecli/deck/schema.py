@@ -225,8 +225,8 @@ class Rotor(_DeckModel):
         description=(
             "Rotation axis to blade tip, m, measured along the (coned) pitch axis from the "
             "rotor apex, as BModes' `radius` and ElastoDyn's `TipRad` (with `precone_origin: "
-            "root`: root_radius plus the blade length); the blade length is radius - "
-            "root_radius"
+            "root`: the hub arm plus the blade length, the tip radius of the unconed blade); "
+            "the blade length is radius - root_radius"
         ),
     )
     root_radius: Number = Field(
