@@ -32,7 +32,7 @@ from bladecli.model.automesh import (
     is_auto,
     refined_base,
 )
-from bladecli.solvers.extrapolate import COARSE_MARGIN, match_modes
+from bladecli.solvers.extrapolate import COARSE_MARGIN, MAC_MIN, match_modes
 from bladecli.solvers.roundoff import roundoff_bounds
 from bladecli.units import rad_s_to_hz
 from bladecli.solvers.steady import FANPLOT_TOL
@@ -170,8 +170,13 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: Blade
     for j in np.flatnonzero(np.isnan(bound)):
         # no order shown on any mesh tried: the difference to the nearest finer or coarser
         # mesh, doubled (at least first-order, monotone convergence: not a proven bound)
-        diff = abs(coarse_hz[j] / f_f[j] - 1.0) if np.isfinite(coarse_hz[j]) else np.inf
-        bound[j] = 2.0 * diff + roundoff[j]
+        if not np.isfinite(coarse_hz[j]):
+            bound[j] = np.inf
+            if _depth == 0:
+                notes.append(f"mode {fine.modes[j].label}: not resolved (no partner of MAC >= "
+                             f"{MAC_MIN} on the other meshes): no error bound")
+            continue
+        bound[j] = 2.0 * abs(coarse_hz[j] / f_f[j] - 1.0) + roundoff[j]
         if _depth == 0:
             notes.append(f"mode {fine.modes[j].label}: no asymptotic convergence shown on "
                          "the meshes tried; its error bound assumes monotone convergence of "

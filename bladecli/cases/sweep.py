@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import secrets
 import time
 from collections.abc import Callable, Sequence
@@ -168,7 +169,7 @@ def solve_variant(task: _Task) -> VariantResult:
         tuple(m.frequency_hz for m in result.modes),
         tuple(m.frequency_per_rev for m in result.modes), task.key,
         error_bound=() if acc is None or acc.error_bound is None
-        else tuple(float(b) for b in acc.error_bound))
+        else tuple(float(b) if math.isfinite(b) else None for b in acc.error_bound))
 
 
 def variant_key(deck_sha256: str, settings: Sequence[Setting], values: Sequence[float],

@@ -79,6 +79,8 @@ def _accuracy_cells(acc: ErrorEstimate | None, j: int, extrapolate: bool) -> lis
 
 
 def _bound_cell(bound: float) -> str:
+    if not math.isfinite(bound):
+        return "—"
     return "0" if bound == 0.0 else f"{bound:.1e}"
 
 

@@ -196,15 +196,25 @@ def print_sweep(console: Console, result: SweepResult) -> None:
                                f"{len(result.variants)} variants ({result.failed} failed), "
                                f"{result.backend.description}, {result.seconds:.1f} s"),
                   title_justify="left", box=box.SIMPLE_HEAD, pad_edge=False)
-    for name in ("label", "variants", "min Hz", "mean Hz", "max Hz"):
+    bounds = any(v.error_bound for v in result.variants)
+    for name in ("label", "variants", "min Hz", "mean Hz", "max Hz",
+                 *(("max bound",) if bounds else ())):
         table.add_column(name, justify="left" if name == "label" else "right", no_wrap=True)
     for label in result.labels:
         vals = [f for v in result.variants if (f := v.frequency_of(label)) is not None]
         if not vals:
             continue
-        table.add_row(label, str(len(vals)), f"{min(vals):.4f}", f"{np.mean(vals):.4f}",
-                      f"{max(vals):.4f}")
+        cells = [label, str(len(vals)), f"{min(vals):.4f}", f"{np.mean(vals):.4f}",
+                 f"{max(vals):.4f}"]
+        if bounds:
+            known = [v.bound_of(label) for v in result.variants if v.frequency_of(label)
+                     is not None]
+            cells.append("—" if any(b is None for b in known) else f"{max(known):.1e}")
+        table.add_row(*cells)
     console.print(table)
+    if bounds:
+        console.print("max bound: the largest relative error bound of the label's frequency "
+                      "over the variants (discretisation and round-off)", markup=False)
     for line in failure_lines(result):
         console.print(line, markup=False)
 

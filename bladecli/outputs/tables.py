@@ -144,7 +144,11 @@ def _estimate(acc: ErrorEstimate | None, j: int) -> float | None:
 
 
 def _bound(acc: ErrorEstimate | None, j: int) -> float | None:
-    return None if acc is None or acc.error_bound is None else float(acc.error_bound[j])
+    """The mode's error bound; None without one (no estimate, or a mode resolved on no mesh
+    tried, whose bound is infinite)."""
+    if acc is None or acc.error_bound is None or not math.isfinite(acc.error_bound[j]):
+        return None
+    return float(acc.error_bound[j])
 
 
 def steady_summary(steady: SteadyResult) -> dict[str, Any]:

@@ -226,9 +226,10 @@ def test_json_schema_is_the_contract() -> None:
     assert set(defs["RootDofs"]["required"]) == set(DOF_NAMES)
     assert set(defs["RootSprings"]["properties"]) == set(DOF_NAMES)
     # issue 9 added the optional mass lumping (default finite-volume)
-    # issue 16 added tol, max_elements and align_rows
+    # issue 16 added tol, max_elements and align_rows, issue 22 refinement (and elements:
+    # auto, the default)
     assert set(defs["Mesh"]["properties"]) == {"elements", "lumping", "tol", "max_elements",
-                                              "align_rows"}
+                                              "align_rows", "refinement"}
     # issue 7 added the optional full 3x3 inertia of a point mass
     assert set(defs["Mass"]["properties"]) == {"span", "m", "Jx", "Jy", "Jz", "cg", "inertia"}
     for definition in defs.values():
