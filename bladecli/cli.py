@@ -416,7 +416,7 @@ def fanplot(
     tol: TolOpt = None,
     max_elements: MaxElementsOpt = None,
     no_estimate: Annotated[
-        bool, typer.Option("--no-estimate", help="Skip the error estimates at the end speeds.")
+        bool, typer.Option("--no-estimate", help="Skip the error bounds and estimates at the end speeds.")
     ] = False,
 ) -> None:
     """Fan plot (Campbell diagram): modes tracked across an RPM sweep, n/rev crossings, margins.
@@ -465,10 +465,16 @@ def fanplot(
         return
     writers.print_fanplot(_out, result)
     for r in ends:
-        worst = r.accuracy.worst() if r.accuracy is not None else float("nan")
-        _out.print(f"error estimates at {r.rpm:g} RPM ({r.elements} and "
-                   f"{r.accuracy.elements[1]} elements): largest {worst:.2g} "
-                   "(relative, signed per mode in fanplot.json)", markup=False)
+        acc = r.accuracy
+        if acc is None:
+            continue
+        worst = acc.worst()
+        bounds = [] if acc.error_bound is None else [float(b) for b in acc.error_bound]
+        finite = [(b, j) for j, b in enumerate(bounds) if b == b and b != float("inf")]
+        label = r.modes[max(finite)[1]].label if finite else "—"
+        _out.print(f"error bounds at {r.rpm:g} RPM ({r.elements} elements): largest "
+                   f"{worst:.2g} ({label}; relative; every mode's bound and signed estimate "
+                   "in fanplot.json)", markup=False)
     _out.print(f"wrote {written} to {folder}/")
 
 

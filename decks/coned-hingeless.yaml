@@ -16,8 +16,8 @@ rotor:
   rpm: 387              # rev/min
   root: hingeless
   precone: 2.5          # deg, pitch axis rises out of the rotor plane toward +z (up)
-mesh:
-  elements: 24          # the tip kink (sweep) is an element boundary
+mesh: auto              # element boundaries on every table row and kink, estimates from its
+                        # nested half and quarter (docs/cli.md, error bounds)
 sections:
   # the tip starts at span 0.95: 0.05 * 4.95 m = 0.2475 m of pitch axis, swept back by
   # 0.2475 tan(20 deg) = 0.0901 m and drooped by 0.2475 tan(7 deg) = 0.0304 m

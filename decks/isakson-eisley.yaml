@@ -22,8 +22,8 @@ rotor:
   rpm: 0.0              # rev/min, non-rotating: the twist study of Figure 3
   root: hingeless       # clamped root (cantilever), all six root DOFs fixed
   pitch: 0.0            # deg, root incidence beta0: a uniform rotation, no effect at 0 rpm
-mesh:
-  elements: 20          # 3-node elements (no unit); 0.02% on beta_1 L at zero twist
+mesh: auto              # element boundaries on every table row and kink, estimates from its
+                        # nested half and quarter (docs/cli.md, error bounds)
 sections:               # uniform blade; two rows so that a pretwist is linear from root to tip
   - span: 0.0           # fraction of the blade length (no unit): root
     m: 1.0              # kg/m, mass per length rho (script: rho_r = rho_t = 1)

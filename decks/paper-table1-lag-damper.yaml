@@ -16,8 +16,8 @@ root_dampers:
   rz: 400.0             # N m s/rad, lag damper on the lag hinge (rz is free: articulated)
 physics:
   coriolis: true        # Coriolis forces 2 Omega x dx/dt: complex modes
-mesh:
-  elements: 20          # number of 3-node elements (no unit)
+mesh: auto              # element boundaries on every table row and kink, estimates from its
+                        # nested half and quarter (docs/cli.md, error bounds)
 sections:
   - span: 0.0           # fraction of blade length from the root (no unit); one row = uniform
     m: 11.0             # kg/m, mass per length

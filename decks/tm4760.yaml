@@ -66,10 +66,9 @@ root_springs:
   # Its GE field 980.0 is a damper in MBDyn (980 lbm in^2/s per rad/s); normal modes have no
   # damping, so it is not modelled (it lowers MBDyn's rigid lag at 0 RPM to 0.07 Hz).
   rz: 0.1357848           # N m/rad
-mesh:
-  # 3-node elements; element boundaries also fall on the 14 table steps. 60 elements change no
-  # frequency of the docs/fanplot.md comparison by more than 0.02% against 120.
-  elements: 60
+# mesh: auto (no mesh block): element boundaries on every table row and step, every interval
+# cut into elements of at most 1/40 of the span (80 elements); the error bounds come from its
+# nested half and quarter.
 sections:
   # Table 1(a) row 1, applies from r = 3.0 to 6.87 in: one row at each end
   - span: 0

@@ -9,8 +9,8 @@ rotor:
   rpm: 300.0            # rev/min, Omega = 31.416 rad/s
   root: articulated     # flap (ry) and lag (rz) rotations free, the rest fixed
   pitch: 0.0            # deg, no collective pitch
-mesh:
-  elements: 20          # number of 3-node elements (no unit)
+mesh: auto              # element boundaries on every table row and kink, estimates from its
+                        # nested half and quarter (docs/cli.md, error bounds)
 sections:
   - span: 0.0           # fraction of blade length from the root (no unit); one row = uniform
     m: 10.0             # kg/m, mass per length

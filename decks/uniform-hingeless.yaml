@@ -13,8 +13,8 @@ rotor:
   rpm: 57.29578         # rev/min, Omega = 6 rad/s
   root: hingeless       # all six root DOFs fixed
   pitch: 0.0            # deg, no collective pitch
-mesh:
-  elements: 20          # number of 3-node elements (no unit)
+mesh: auto              # element boundaries on every table row and kink, estimates from its
+                        # nested half and quarter (docs/cli.md, error bounds)
 sections:
   - span: 0.0           # fraction of blade length from the root (no unit); one row = uniform
     m: 100.0            # kg/m, mass per length

@@ -182,6 +182,12 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: Blade
                          "the meshes tried; its error bound assumes monotone convergence of "
                          "at least first order")
     if _depth == 0:
+        heavy = [fine.modes[j].label for j in range(n)
+                 if np.isfinite(bound[j]) and bound[j] > 0 and roundoff[j] > 0.5 * bound[j]]
+        if heavy:
+            notes.append(f"modes {', '.join(heavy)}: the round-off of the assembled matrices "
+                         "is most of the bound (stiff axial or shear terms against bending); "
+                         "a finer mesh makes it larger, not smaller")
         if base is None:
             inside = rows_inside_elements(spec, model.mesh)
             why = (f"{inside} rows of the section table fall inside elements"

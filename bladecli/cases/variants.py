@@ -277,6 +277,10 @@ def nominal(deck: Deck, name: str) -> float:
     if name == "twist":
         return deck.sections[-1].twist - deck.sections[0].twist
     if name == "elements":
+        if deck.mesh.elements is None:  # mesh: auto: its element count
+            from bladecli.deck.convert import to_spec
+
+            return float(to_spec(deck).elements)
         return float(deck.mesh.elements)
     if name in ("pitch", "precone", "rpm", "root_radius", "radius"):
         return float(getattr(deck.rotor, name))

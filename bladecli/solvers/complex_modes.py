@@ -784,6 +784,14 @@ def solve_complex(
         if filtered:
             nu, X = _transformed(prob, sigma, 2 * pad, tol, poles)
     s, X = _select(prob, sigma, nu, X, count, poles)
+    if s.size < count:
+        # every eigenvalue found was discarded (infinite, massless or at the shift): a deck
+        # with EA = 1e300 on 40 elements returned no mode at all, with exit 0
+        raise SolverError(
+            f"the complex modes are not resolved in double precision: {s.size} of the "
+            f"{count} modes asked were found about the solver's shift {sigma:.4g} 1/s; check "
+            "the magnitudes of the deck's values (lengths, stiffnesses and masses many orders "
+            "of magnitude apart?)")
     if np.any(np.abs(s - sigma) <= SHIFT_RTOL * abs(sigma)):
         raise SolverError(
             f"the complex modes are not resolved in double precision: eigenvalues at the "

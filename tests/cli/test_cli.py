@@ -59,11 +59,13 @@ def test_json_document_contract(tmp_path: Path) -> None:
                 "energy"):
         assert key in first
     assert set(first["energy"]) == {"flap", "lag", "torsion", "axial"}
-    # regression snapshot (not a reference): paper Table 1 blade, 20 elements, 387 RPM
+    # regression snapshot (not a reference): paper Table 1 blade, its automatic mesh (40
+    # elements), 387 RPM (at 20 elements 2F and 3F were 2.5489 and 4.3543)
     labels = [m["label"] for m in doc["modes"]]
     assert labels == ["1L", "1F", "2F", "3F", "1T"]
     per_rev = [m["frequency_per_rev"] for m in doc["modes"]]
-    assert per_rev == pytest.approx([0.1996, 1.0197, 2.5489, 4.3543, 4.7476], abs=2e-4)
+    assert per_rev == pytest.approx([0.1996, 1.0197, 2.5492, 4.3552, 4.7477], abs=2e-4)
+    assert all(m["error_bound"] < 2e-4 for m in doc["modes"])
     assert json.loads((tmp_path / "modes.json").read_text())["modes"][0]["label"] == "1L"
 
 
@@ -89,7 +91,7 @@ def test_elements_and_count_options(tmp_path: Path) -> None:
 def test_check_and_schema() -> None:
     res = runner.invoke(app, ["check", str(ROOT / "decks" / "paper-table1.yaml")])
     assert res.exit_code == 0, res.output
-    assert "valid" in res.output and "20 elements" in res.output
+    assert "valid" in res.output and "40 elements" in res.output  # mesh: auto
     res = runner.invoke(app, ["schema"])
     assert res.exit_code == 0
     schema = json.loads(res.stdout)

@@ -16,7 +16,9 @@ from bladecli import __version__
 from bladecli.cli import app
 
 ROOT = Path(__file__).resolve().parents[2]
-TABLE1 = (ROOT / "decks" / "paper-table1.yaml").read_text().replace("elements: 20", "elements: 6")
+_PAPER = (ROOT / "decks" / "paper-table1.yaml").read_text()
+assert "\nmesh: auto " in _PAPER
+TABLE1 = _PAPER.replace("\nmesh: auto ", "\nmesh: {elements: 6} ")
 ISAKSON = ROOT / "decks" / "isakson-eisley.yaml"
 
 runner = CliRunner()

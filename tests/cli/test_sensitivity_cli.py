@@ -53,9 +53,10 @@ def test_json_contract_on_stdout(tmp_path: Path) -> None:
             assert key in e
     by = {(e["label"], e["parameter"]): e for e in entries}
     assert by[("2F", "EIy")]["span"] == [0.0, 1.0]
-    # regression snapshot (not a reference): paper Table 1 blade, 20 elements, 387 RPM
-    assert by[("2F", "EIy")]["normalized"] == pytest.approx(0.019759, abs=2e-6)
-    assert by[("3F", "m")]["normalized"] == pytest.approx(-0.070281, abs=2e-6)
+    # regression snapshot (not a reference): paper Table 1 blade, its automatic mesh (40
+    # elements), 387 RPM (at 20 elements: 0.019759, -0.070281)
+    assert by[("2F", "EIy")]["normalized"] == pytest.approx(0.019743, abs=2e-6)
+    assert by[("3F", "m")]["normalized"] == pytest.approx(-0.070185, abs=2e-6)
     assert by[("1T", "Jx")]["normalized"] == pytest.approx(-0.5, abs=1e-9)
     assert by[("1T", "GJ")]["normalized"] == pytest.approx(0.47782, abs=2e-5)
     assert abs(by[("2F", "D45")]["d_omega_dp"]) < 1e-20  # zero by symmetry at D45 = 0

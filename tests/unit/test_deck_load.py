@@ -45,7 +45,7 @@ def test_paper_table1_numbers() -> None:
     spec = to_spec(deck)
     row = deck.sections[0]
     assert deck.name == "Gazelle-like articulated blade (paper Table 1)"
-    assert (spec.radius, spec.rpm, spec.elements) == (5.25, 387.0, 20)
+    assert (spec.radius, spec.rpm, spec.elements) == (5.25, 387.0, 40)  # mesh: auto
     assert spec.root_fixed == (True, True, True, True, False, False)
     assert (row.m, row.Jx, row.Jy, row.Jz) == (11.0, 0.08, 0.0, 0.08)
     assert np.diag(spec.sections.D[0]).tolist() == [1e10, 1e10, 1e10, 3e4, 1e4, 13e6]
