@@ -1,16 +1,19 @@
-"""Benchmark: the cost of the error estimate of ``blade modes`` (issue 16), side by side.
+"""Benchmark: the cost of the error statement of ``blade modes`` (issues 16 and 22), side by side.
 
 Run: ``python benchmarks/estimate_cost_bench.py [--repeat N] [--count N]``
 
 Timed, in this process, median of ``--repeat`` calls after one untimed call, the two calls
 interleaved: ``run_modes(deck, count=10)`` (``blade modes --no-estimate`` without the files:
 the model, with the steady state of a coned blade, and the polished solve) against
-``run_modes(deck, count=10, estimate=True)`` (``blade modes``: the same plus the half mesh's
-model and an unpolished solve of 4 more modes, and the matching of the modes by MAC and label,
-`bladecli.cases.accuracy.estimate`). Then the parts, each timed alone the same way: the deck
-mesh's model and solve, the half mesh's model and solve, the matching.
+``run_modes(deck, count=10, estimate=True)`` (``blade modes``: the same plus the error bound
+and estimate of every mode, `bladecli.cases.accuracy.estimate`: the models and unpolished solves
+of the half and the quarter of the automatic mesh, the matching of the modes, the round-off
+bound). Then the parts, each timed alone the same way.
 
-Goal of issue 16: the estimate costs at most 1.3x one solve (the coarse mesh is half the size).
+Goal of issue 16 (one half mesh): at most 1.3x one solve. Issue 22 adds the quarter mesh (the
+observed order) and the round-off bound: the half and quarter have 0.75 of the elements of the
+mesh, so about 1.75x is the floor of the model-plus-solve cost; the default mesh itself is the
+automatic one (40 elements on a uniform blade, 116 to 292 on the gallery).
 """
 
 from __future__ import annotations
@@ -29,7 +32,9 @@ from bladecli.cases.runner import modal_model, run_modes
 from bladecli.deck.convert import to_spec
 from bladecli.deck.load import load_deck
 from bladecli.solvers.eigen import modes as solve_modes
-from bladecli.solvers.extrapolate import COARSE_MARGIN, coarsen_mesh, error_estimates
+from bladecli.model.automesh import base_counts, family_base, family_spec
+from bladecli.solvers.extrapolate import COARSE_MARGIN
+from bladecli.solvers.roundoff import roundoff_bounds
 
 ROOT = Path(__file__).resolve().parents[1]
 DECKS = (
@@ -53,18 +58,25 @@ def parts(deck_path: Path, count: int, repeat: int) -> dict[str, float]:
     spec = to_spec(load_deck(deck_path))
     model, steady = modal_model(spec, None)
     fine = dataclasses.replace(solve_modes(model, rpm=None, count=count), steady=steady)
-    mesh, ratio = coarsen_mesh(spec, model.mesh)
-    coarse_model, _ = modal_model(spec, None, mesh=mesh)
-    n_mass = int(np.count_nonzero(np.abs(coarse_model.M).sum(axis=1).A1 > 0.0))
-    coarse_count = min(count + COARSE_MARGIN, n_mass)
-    coarse = solve_modes(coarse_model, rpm=None, count=coarse_count, refine=False)
+    base = family_base(spec, model.mesh)
+    if base is None:  # an explicit mesh outside the family: time the automatic mesh's parts
+        base = base_counts(spec)
+    half, quarter = family_spec(spec, 2 * base), family_spec(spec, base)
+    half_model, _ = modal_model(half, None)
+    quarter_model, _ = modal_model(quarter, None)
+    coarse_count = min(count + COARSE_MARGIN, half_model.n_inertial)
+    quarter_count = min(count + COARSE_MARGIN, quarter_model.n_inertial)
+    X = model.coordinates(np.stack([m.shape.ravel()[model.free] for m in fine.modes], axis=1))
+    lam = np.array([m.omega_squared for m in fine.modes])
+    K = model.stiffness(fine.omega_rad_s)
     return interleaved({
         "model": lambda: modal_model(spec, None),
         "solve": lambda: solve_modes(model, rpm=None, count=count),
-        "half model": lambda: modal_model(spec, None, mesh=mesh),
-        "half solve": lambda: solve_modes(coarse_model, rpm=None, count=coarse_count,
-                                          refine=False),
-        "matching": lambda: error_estimates(fine, model, coarse, ratio),
+        "half": lambda: solve_modes(modal_model(half, None)[0], rpm=None,
+                                    count=coarse_count, refine=False),
+        "quarter": lambda: solve_modes(modal_model(quarter, None)[0], rpm=None,
+                                       count=quarter_count, refine=False),
+        "round-off": lambda: roundoff_bounds(K, model.M, X, lam),
         "estimate": lambda: accuracy.estimate(spec, None, fine, model),
     }, repeat)
 
@@ -84,16 +96,17 @@ def main() -> None:
             "estimate": lambda d=d: run_modes(d, count=args.count, estimate=True),
         }, args.repeat)
         kind = "coned (steady state)" if to_spec(d).needs_steady_solve else "straight"
-        rows.append([deck, d.mesh.elements, kind, f"{t['plain'] * 1e3:.1f}",
+        rows.append([deck, to_spec(d).elements, kind, f"{t['plain'] * 1e3:.1f}",
                      f"{t['estimate'] * 1e3:.1f}", f"{t['estimate'] / t['plain']:.2f}x"])
         p = parts(ROOT / deck, args.count, args.repeat)
         detail.append([deck, *(f"{p[k] * 1e3:.1f}" for k in (
-            "model", "solve", "half model", "half solve", "matching", "estimate"))])
+            "model", "solve", "half", "quarter", "round-off", "estimate"))])
     print(_common.table(["deck", "elements", "blade", "modes --no-estimate", "modes",
                          "ratio"], rows))
     print(f"\ngoal: at most {GOAL}x\n")
-    print(_common.table(["deck", "model", "solve", "half model", "half solve", "matching",
-                         "estimate (sum)"], detail))
+    print(_common.table(["deck", "model", "solve", "half (model + solve)",
+                         "quarter (model + solve)", "round-off bound", "estimate (all)"],
+                        detail))
     print(f"\nafter the run: {_common.conditions()}")
 
 

@@ -76,13 +76,18 @@ class _Partners:
     elements: int
 
 
-def _coarse_partners(spec: BladeSpec, rpm: float | None, fine: ModesResult, counts: np.ndarray
-                     ) -> _Partners:
-    """The modes of the row-aligned mesh of ``counts`` matched to those of ``fine``."""
-    coarse_model, _ = modal_model(family_spec(spec, counts), rpm,
-                                  steady_tol=COARSE_STEADY_TOL)
-    count = min(len(fine.modes) + COARSE_MARGIN, coarse_model.n_inertial)
-    coarse = solve_modes(coarse_model, rpm=rpm, count=count, refine=False)
+def _coarse_partners(spec: BladeSpec, rpm: float | None, fine: ModesResult, counts: np.ndarray,
+                     solved: dict[tuple[int, ...], ModesResult]) -> _Partners:
+    """The modes of the row-aligned mesh of ``counts`` matched to those of ``fine``; a mesh in
+    ``solved`` (by its counts) is not solved again, a new one is added to it."""
+    key = tuple(int(c) for c in counts)
+    coarse = solved.get(key)
+    if coarse is None:
+        coarse_model, _ = modal_model(family_spec(spec, counts), rpm,
+                                      steady_tol=COARSE_STEADY_TOL)
+        count = min(len(fine.modes) + COARSE_MARGIN, coarse_model.n_inertial)
+        coarse = solve_modes(coarse_model, rpm=rpm, count=count, refine=False)
+        solved[key] = coarse
     partner, mac = match_modes(fine, coarse, spec.length)
     lam = np.array([coarse.modes[p].omega_squared if p >= 0 else np.nan for p in partner])
     hz = np.array([coarse.modes[p].frequency_hz if p >= 0 else np.nan for p in partner])
@@ -96,7 +101,8 @@ def _roundoff(model: BladeModel, fine: ModesResult) -> np.ndarray:
 
 
 def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: BladeModel, *,
-             _depth: int = 0) -> ErrorEstimate:
+             _depth: int = 0, _solved: dict[tuple[int, ...], ModesResult] | None = None
+             ) -> ErrorEstimate:
     """Error estimate and error bound of every mode of ``fine`` (solved on ``model``).
 
     On a mesh of the automatic family (`bladecli.model.automesh`: rows on element boundaries,
@@ -125,8 +131,11 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: Blade
     base = family_base(spec, model.mesh)
     coarse_elements = third = None
     if base is not None:
-        C = _coarse_partners(spec, rpm, fine, 2 * base)
-        T = _coarse_partners(spec, rpm, fine, base)
+        solved = {} if _solved is None else _solved
+        # the reference family of twice this base reuses this mesh and its half
+        solved[tuple(int(c) for c in REFINEMENT * base)] = fine
+        C = _coarse_partners(spec, rpm, fine, 2 * base, solved)
+        T = _coarse_partners(spec, rpm, fine, base, solved)
         coarse_elements, third = C.elements, T.elements
         coarse_hz, mac = C.hz, C.mac
         for j in range(n):
@@ -152,10 +161,13 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: Blade
         if ref_spec.elements > MAX_ELEMENTS:
             ref_spec = None
         if ref_spec is not None:
-            ref_model, _ = modal_model(ref_spec, rpm)
+            # unpolished: its ~1e-7 is far below any bound it serves
+            ref_model, _ = modal_model(ref_spec, rpm, steady_tol=COARSE_STEADY_TOL)
             ref = solve_modes(ref_model, rpm=rpm, count=min(n + COARSE_MARGIN,
-                                                            ref_model.n_inertial))
-            ref_acc = estimate(ref_spec, rpm, ref, ref_model, _depth=1)
+                                                            ref_model.n_inertial),
+                              refine=False)
+            ref_acc = estimate(ref_spec, rpm, ref, ref_model, _depth=1,
+                               _solved=solved if base is not None else None)
             assert ref_acc.error_bound is not None
             partner, ref_mac = match_modes(fine, ref, spec.length)
             reference = ref.elements
