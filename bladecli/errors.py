@@ -39,4 +39,4 @@ class UsageError(BladeError):
 
 class ToleranceError(SolverError):
     """A mesh tolerance (``--tol``, ``mesh.tol``) could not be met within the element limit.
-    The message states the tolerance, the limit, the mesh reached and its largest estimate."""
+    The message states the tolerance, the limit, the mesh reached and its largest error bound."""

@@ -154,12 +154,15 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: Blade
     missing = np.flatnonzero(np.isnan(bound))
     reference = None
     if missing.size and _depth == 0:
-        if base is not None and is_auto(spec):
-            ref_spec = auto_spec(spec, refined_base(base, REFERENCE_FACTOR))
-        else:
-            ref_spec = auto_spec(spec)
-        if ref_spec.elements > MAX_ELEMENTS:
-            ref_spec = None
+        # a family mesh: the family of twice its base (finer); beyond the element limit, or
+        # outside the family: the automatic mesh (a coarser reference gives a looser bound)
+        ref_spec = auto_spec(spec)
+        if base is not None:
+            finer = auto_spec(spec, refined_base(base, REFERENCE_FACTOR))
+            if finer.elements <= MAX_ELEMENTS:
+                ref_spec = finer
+            elif is_auto(spec):
+                ref_spec = None
         if ref_spec is not None:
             # unpolished: its ~1e-7 is far below any bound it serves
             ref_model, _ = modal_model(ref_spec, rpm, steady_tol=COARSE_STEADY_TOL)
@@ -321,7 +324,8 @@ def refine_to_tol(spec: BladeSpec, rpm: float | None, count: int, tol: float, *,
             ``accuracy.met`` is False.
 
     Returns:
-        The modes of the last mesh with ``accuracy`` (tol, met, history, observed order).
+        The modes of the last mesh (not met: of the mesh whose largest bound was the smallest)
+        with ``accuracy`` (tol, met, history).
 
     Raises:
         DeckError: ``max_elements`` above `bladecli.limits.MAX_ELEMENTS`.
@@ -342,6 +346,7 @@ def refine_to_tol(spec: BladeSpec, rpm: float | None, count: int, tol: float, *,
         k *= 2
     history: list[tuple[int, float]] = []
     previous: ModesResult | None = None
+    best: tuple[float, ModesResult] | None = None
     while True:
         result, _ = solve_with_estimate(auto_spec(spec, k * base0), rpm, count, method)
         acc = result.accuracy
@@ -351,6 +356,8 @@ def refine_to_tol(spec: BladeSpec, rpm: float | None, count: int, tol: float, *,
         worst = acc.worst(wanted)
         history.append((result.elements, worst))
         met = worst <= tol
+        if best is None or worst < best[0]:
+            best = (worst, result)
         if met:
             break
         grow = 2.0 if not math.isfinite(worst) else SAFETY * math.sqrt(worst / tol)
@@ -360,16 +367,31 @@ def refine_to_tol(spec: BladeSpec, rpm: float | None, count: int, tol: float, *,
             break
         previous = result
         k = k_next
+    if not met and best is not None and best[0] < worst:
+        # round-off grows with the mesh: a finer mesh can have the larger bound; report the
+        # mesh of the smallest
+        worst, result = best
+        acc = result.accuracy
+        assert acc is not None
     notes = acc.notes
     if not met:
+        why = ""
+        ro = acc.roundoff_bound
+        if ro is not None and ro.size:
+            j = int(np.argmax(ro if wanted is None else np.where(
+                np.isin(np.arange(ro.size), wanted), ro, 0.0)))
+            if ro[j] >= tol:
+                why = (f"; the round-off of the assembled matrices alone bounds "
+                       f"{result.modes[j].label} at {ro[j]:.2g}, and grows with the mesh: this "
+                       "tolerance is beyond double precision for this deck")
         notes = (*notes, f"--tol {tol:g} not met within {max_elements} elements: "
-                 f"reached {result.elements} elements, largest estimate {worst:.3g}")
+                 f"reached {result.elements} elements, largest error bound {worst:.3g}{why}")
         if raise_unmet:
             raise ToleranceError(
                 f"{spec.name!r}: the tolerance {tol:g} (--tol, mesh.tol) was not met within "
                 f"{max_elements} elements (--max-elements, mesh.max_elements): reached "
-                f"{result.elements} elements, largest error estimate {worst:.3g} "
-                f"(meshes tried: {', '.join(f'{m} ({e:.2g})' for m, e in history)})")
+                f"{result.elements} elements, largest error bound {worst:.3g} "
+                f"(meshes tried: {', '.join(f'{m} ({e:.2g})' for m, e in history)}){why}")
     acc = dataclasses.replace(acc, tol=tol, met=met, history=tuple(history),
                               max_elements=max_elements, notes=notes)
     return dataclasses.replace(result, accuracy=acc)
