@@ -82,23 +82,42 @@ class RootBasis:
             The basis; ``N`` is empty when no root DOF is free.
         """
         free = np.asarray(free)
+        root = np.flatnonzero(free < NDOF)
+        arm = positions[1:] - positions[0]  # (nn - 1, 3)
+        motions = np.zeros((root.size, arm.shape[0], NDOF))
+        for i, j in enumerate(root):
+            d = int(free[j])
+            if d < 3:
+                motions[i, :, d] = 1.0
+            else:
+                e = np.zeros(3)
+                e[d - 3] = 1.0
+                motions[i, :, :3] = np.cross(e, arm)
+                motions[i, :, d] = 1.0
+        return cls.of_motions(motions, free)
+
+    @classmethod
+    def of_motions(cls, motions: np.ndarray, free: np.ndarray) -> RootBasis:
+        """The basis of given rigid motions of the free root DOFs.
+
+        Args:
+            motions: (k, n_nodes - 1, 6) the motion of nodes 1.. (in the nodal DOFs of the
+                model: displacement and rotation, any frame per node) when the k-th free root
+                DOF (in the order of ``free``) moves by one and the others stay.
+            free: (n,) global index (6 node + dof) of every free DOF.
+
+        Returns:
+            The basis; ``N`` is empty when no root DOF is free.
+        """
+        free = np.asarray(free)
         n = free.size
         root = np.flatnonzero(free < NDOF)
-        to_free = np.full(positions.shape[0] * NDOF, -1)
+        nn = motions.shape[1] + 1
+        to_free = np.full(nn * NDOF, -1)
         to_free[free] = np.arange(n)
-        arm = positions[1:] - positions[0]  # (nn - 1, 3)
+        idx = to_free[NDOF * np.arange(1, nn)[:, None] + np.arange(NDOF)]
         rows, cols, vals = [], [], []
-        for j in root:
-            d = int(free[j])
-            motion = np.zeros((arm.shape[0], NDOF))
-            e = np.zeros(3)
-            e[d % 3] = 1.0
-            if d < 3:
-                motion[:, d] = 1.0
-            else:
-                motion[:, :3] = np.cross(e, arm)
-                motion[:, d] = 1.0
-            idx = to_free[NDOF * np.arange(1, positions.shape[0])[:, None] + np.arange(NDOF)]
+        for motion, j in zip(motions, root, strict=True):
             keep = (idx >= 0) & (motion != 0.0)
             rows.append(idx[keep])
             cols.append(np.full(int(keep.sum()), j))

@@ -57,6 +57,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
+from typing import Literal, overload
 
 import numpy as np
 import scipy.sparse as sp
@@ -479,8 +480,9 @@ class NonlinearBlade:
         return h
 
     def element_tangent(self, xe: np.ndarray, te: np.ndarray,
-                        preload: np.ndarray | None = None, ue: np.ndarray | None = None
-                        ) -> tuple[np.ndarray, np.ndarray]:
+                        preload: np.ndarray | None = None, ue: np.ndarray | None = None,
+                        split: bool = False) -> tuple[np.ndarray | tuple[np.ndarray, np.ndarray],
+                                                      np.ndarray]:
         """Analytic derivative of every element's loads (eq. N3) with respect to its nodes.
 
         The variation of eq. N1-N3 at each evaluation point k, with the spatial rotation
@@ -503,11 +505,14 @@ class NonlinearBlade:
             xe, te: (n_elements, 3, 3) real positions and rotation vectors of the three nodes.
             preload: see `internal_loads`.
             ue: (n_elements, 3, 3) the nodes' displacements; default xe - X.
+            split: return the material part (R_k dL and its moments about the nodes: zero on
+                a rigid motion of the element) and the rest ([F x] dphi_k, [M x] dphi_k and
+                d(arm) x F) apart, their sum being Ke.
 
         Returns:
             Ke: (n_elements, 18, 18) d h / d (x_a, theta_a, x_b, theta_b, x_c, theta_c), rows
-            as `element_loads` (node by node, force then moment); h: (n_elements, 3, 6) the
-            loads themselves.
+            as `element_loads` (node by node, force then moment), or the pair (material,
+            rest) with ``split``; h: (n_elements, 3, 6) the loads themselves.
         """
         jac = self.jac[:, :, None, None]
         tk = _NE @ te  # (ne, 2, 3)
@@ -534,20 +539,25 @@ class NonlinearBlade:
         deps = np.swapaxes(Rk, -1, -2) @ (D_x / jac + skews(dp) @ dphi)
         dkap = E0T @ (A @ S_t + np.swapaxes(Tk, -1, -2) @ (D_t / jac))
         dL = self.D @ np.concatenate([deps, dkap], axis=-2)  # (ne, 2, 6, 18)
-        dF = Rk @ dL[..., :3, :] - skews(F) @ dphi
-        dM = Rk @ dL[..., 3:, :] - skews(M) @ dphi
         # arms p_k - x_i of the volumes and the moments of F about the nodes (eq. N3)
         arm = p[:, :, None, :] - xe[:, None, :, :]  # (ne, 2 points, 3 nodes, 3)
         darm = S_x[:, None] - _NODE_X[None]  # (2, 3, 3, 18)
-        moment = skews(arm) @ dF[:, :, None] - skews(F)[:, :, None] @ darm  # d(arm x F)
         ne = xe.shape[0]
-        Ke = np.empty((ne, 3, NDOF, 3 * NDOF))
-        Ke[:, 0, :3] = dF[:, 0]
-        Ke[:, 0, 3:] = moment[:, 0, 0] + dM[:, 0]
-        Ke[:, 1, :3] = dF[:, 1] - dF[:, 0]
-        Ke[:, 1, 3:] = dM[:, 1] - dM[:, 0] + moment[:, 1, 1] - moment[:, 0, 1]
-        Ke[:, 2, :3] = -dF[:, 1]
-        Ke[:, 2, 3:] = -moment[:, 1, 2] - dM[:, 1]
+        dF_m = Rk @ dL[..., :3, :]
+        dM_m = Rk @ dL[..., 3:, :]
+        dF_g = -skews(F) @ dphi
+        dM_g = -skews(M) @ dphi
+        Fd = skews(F)[:, :, None] @ darm  # d(arm) x F
+        if split:
+            # the material part: the change of the section loads, R_k dL, and its moments
+            # about the nodes; the rest: the turn of the actual loads with the section,
+            # [F x] dphi, and the change of the arms, d(arm) x F (`bladecli.model.hinges`)
+            Ke: np.ndarray | tuple[np.ndarray, np.ndarray] = (
+                _volume_rows(dF_m, dM_m, skews(arm) @ dF_m[:, :, None]),
+                _volume_rows(dF_g, dM_g, skews(arm) @ dF_g[:, :, None] - Fd))
+        else:
+            dF = dF_m + dF_g
+            Ke = _volume_rows(dF, dM_m + dM_g, skews(arm) @ dF[:, :, None] - Fd)
         h = np.empty((ne, 3, NDOF))
         FI, FII, MI, MII = F[:, 0], F[:, 1], M[:, 0], M[:, 1]
         h[:, 0, :3] = FI
@@ -556,7 +566,7 @@ class NonlinearBlade:
         h[:, 1, 3:] = MII - MI + _cross(arm[:, 1, 1], FII) - _cross(arm[:, 0, 1], FI)
         h[:, 2, :3] = -FII
         h[:, 2, 3:] = -_cross(arm[:, 1, 2], FII) - MII
-        return Ke.reshape(ne, 3 * NDOF, 3 * NDOF), h
+        return Ke, h
 
     @cached_property
     def _eval_frames_T(self) -> np.ndarray:
@@ -680,8 +690,16 @@ class NonlinearBlade:
     # a state or load near the floating-point limit gives entries that overflow: they are
     # reported by the callers' finiteness checks (Newton's, the eigen-solver's), not as warnings
     @np.errstate(over="ignore", invalid="ignore")
-    def jacobian(self, q: np.ndarray, omega2: float, preload: np.ndarray | None = None
-                 ) -> sp.csr_matrix:
+    @overload
+    def jacobian(self, q: np.ndarray, omega2: float, preload: np.ndarray | None = None,
+                 split: Literal[False] = False) -> sp.csr_matrix: ...
+
+    @overload
+    def jacobian(self, q: np.ndarray, omega2: float, preload: np.ndarray | None,
+                 split: Literal[True]) -> tuple[sp.csr_matrix, sp.csr_matrix]: ...
+
+    def jacobian(self, q: np.ndarray, omega2: float, preload: np.ndarray | None = None,
+                 split: bool = False) -> sp.csr_matrix | tuple[sp.csr_matrix, sp.csr_matrix]:
         """dr/dq at q (all DOFs), exact to round-off.
 
         Each element's loads (eq. N3) depend on its three nodes only, and each body's (eq. N4)
@@ -695,16 +713,22 @@ class NonlinearBlade:
             omega2: Omega^2, (rad/s)^2.
             preload: section loads added to the elastic ones (`internal_loads`): their
                 geometric stiffness enters the Jacobian.
+            split: return the material part (`element_tangent`'s, on the root's coordinates)
+                and the rest (geometric and load stiffness, the turn of the hinge axes, the
+                root springs) apart, on the same layout; their sum is the Jacobian.
 
         Returns:
-            (n_dof, n_dof) CSR matrix; the tangent stiffness is its negative.
+            (n_dof, n_dof) CSR matrix (or the pair with ``split``); the tangent stiffness is
+            its negative.
         """
         x, theta, _ = self.configuration(q[None])
         x, theta = x[0], theta[0]
         conn = self.mesh.connectivity
         nn = self.mesh.n_nodes
         u = self.displacements(q[None])[0]
-        Ke, h = self.element_tangent(x[conn], theta[conn], preload, ue=u[conn])
+        Ke_all, h = self.element_tangent(x[conn], theta[conn], preload, ue=u[conn],
+                                         split=split)
+        parts = list(Ke_all) if isinstance(Ke_all, tuple) else [Ke_all]
         M0 = h[0, 0, 3:].copy()  # the root node's moment
         Kn = np.zeros((nn, NDOF, NDOF))
         if omega2 != 0.0:
@@ -725,17 +749,28 @@ class NonlinearBlade:
         rows = np.zeros((NDOF, NDOF))
         rows[:3, :3] = C.T
         rows[3:, 3:] = hinge_axes(a).T @ C.T
-        Ke = Ke.copy()
-        Ke[0][:, :NDOF] = Ke[0][:, :NDOF] @ cols
-        Ke[0][:NDOF, :] = rows @ Ke[0][:NDOF, :]
+        for Ke in parts:  # element_tangent's arrays are its own: changed in place
+            Ke[0][:, :NDOF] = Ke[0][:, :NDOF] @ cols
+            Ke[0][:NDOF, :] = rows @ Ke[0][:NDOF, :]
         Kn[0] = rows @ Kn[0] @ cols
         dH = hinge_axes(da).imag / _H  # (3 perturbations, 3, 3)
         Kn[0][3:, 3:] += np.stack([dH[k].T @ (C.T @ M0) for k in range(3)], axis=1)
         Kn[0] -= np.diag(np.asarray(self.spec.root_springs, dtype=float))
         lay = self.tangent_layout
-        data = np.bincount(lay.scatter, weights=np.concatenate([Ke.ravel(), Kn.ravel()]),
-                           minlength=lay.indices.size)
-        return sp.csr_matrix((data, lay.indices, lay.indptr), shape=(self.n_dof, self.n_dof))
+        shape = (self.n_dof, self.n_dof)
+        if not split:
+            data = np.bincount(lay.scatter, weights=np.concatenate([parts[0].ravel(),
+                                                                    Kn.ravel()]),
+                               minlength=lay.indices.size)
+            return sp.csr_matrix((data, lay.indices, lay.indptr), shape=shape)
+        none = np.zeros_like(Kn)
+        out = []
+        for Ke, nodes in ((parts[0], none), (parts[1], Kn)):
+            data = np.bincount(lay.scatter, weights=np.concatenate([Ke.ravel(), nodes.ravel()]),
+                               minlength=lay.indices.size)
+            out.append(sp.csr_matrix((data, lay.indices.copy(), lay.indptr.copy()),
+                                     shape=shape))
+        return out[0], out[1]
 
     @cached_property
     def tangent_layout(self) -> TangentLayout:
@@ -854,6 +889,44 @@ class NonlinearBlade:
         data = np.empty(lay.indices.size)
         data[lay.blocks] = -(rows[a] @ J.data[lay.blocks] @ cols[b])
         return lay.free_csr(data)
+
+    def root_basis(self, q: np.ndarray) -> RootBasis:
+        """The hinge coordinates of the linearised model about the state q.
+
+        Every free root DOF drives a rigid motion of the *deflected* blade: a hinge angle a_d
+        the rotation about its current axis w = C H(a) e_d (`hinge_axes`) through the root
+        node, dx_n = w x (x_n - x_0), dphi_n = w; a root displacement the translation C e_d.
+        In the DOFs of `local_transform` (node frames R_n) node n >= 1 moves by
+        [R_n^T dx_n; R_n^T dphi_n]; the root's own coordinates by e_d. The material part of the
+        tangent annihilates these motions (`linearize`), from the right (eq. N1 is invariant
+        under a superposed rigid motion, up to the interpolation of rotation vectors: see
+        docs/theory.md "Hinge coordinates") and from the left (the fluxes of eq. N3 balance
+        on every element, for any section loads).
+
+        Args:
+            q: (n_dof,) state.
+
+        Returns:
+            The basis (`bladecli.model.hinges.RootBasis.of_motions`); T = I without a free
+            root DOF.
+        """
+        q = np.asarray(q, dtype=float)
+        _, _, R = self.configuration(q[None])
+        u = self.displacements(q[None])[0]
+        arm = (self.X[1:] - self.X[0]) + (u[1:] - u[0])  # x_n - x_0 without forming x
+        RT = np.swapaxes(R[0, 1:], 1, 2)
+        C = self.axis.cone
+        axes = C @ hinge_axes(q[3:6])
+        root = self.free[self.free < NDOF]
+        motions = np.zeros((root.size, self.mesh.n_nodes - 1, NDOF))
+        for i, d in enumerate(root):
+            if d < 3:
+                motions[i, :, :3] = RT @ C[:, d]
+            else:
+                w = axes[:, d - 3]
+                motions[i, :, :3] = (RT @ np.cross(w, arm)[:, :, None])[..., 0]
+                motions[i, :, 3:] = RT @ w
+        return RootBasis.of_motions(motions, self.free)
 
     def mass_matrix(self, q: np.ndarray) -> sp.csr_matrix:
         """Mass matrix of the linearised model (eq. 24 in the node frames; root in its own
@@ -977,6 +1050,28 @@ def body_tangent(m: np.ndarray, s_loc: np.ndarray, J_loc: np.ndarray, x: np.ndar
     return out
 
 
+def _volume_rows(dF: np.ndarray, dM: np.ndarray, moment: np.ndarray) -> np.ndarray:
+    """The 18 x 18 element blocks of eq. N3 from the variations at the evaluation points.
+
+    Args:
+        dF, dM: (ne, 2 points, 3, 18) variations of the internal force and moment.
+        moment: (ne, 2 points, 3 nodes, 3, 18) variations of the moments arm x F about the
+            element's nodes.
+
+    Returns:
+        (ne, 18, 18), rows as `NonlinearBlade.element_loads`.
+    """
+    ne = dF.shape[0]
+    Ke = np.empty((ne, 3, NDOF, 3 * NDOF))
+    Ke[:, 0, :3] = dF[:, 0]
+    Ke[:, 0, 3:] = moment[:, 0, 0] + dM[:, 0]
+    Ke[:, 1, :3] = dF[:, 1] - dF[:, 0]
+    Ke[:, 1, 3:] = dM[:, 1] - dM[:, 0] + moment[:, 1, 1] - moment[:, 0, 1]
+    Ke[:, 2, :3] = -dF[:, 1]
+    Ke[:, 2, 3:] = -moment[:, 1, 2] - dM[:, 1]
+    return Ke.reshape(ne, 3 * NDOF, 3 * NDOF)
+
+
 def _block_diagonal(blocks: np.ndarray) -> sp.csr_matrix:
     """CSR matrix of (n, 6, 6) diagonal blocks."""
     n = blocks.shape[0]
@@ -994,60 +1089,83 @@ def linearize(blade: NonlinearBlade, q: np.ndarray, omega2: float,
     rows projected on the same frames; M the bodies in the current frames. K does not depend
     on Omega in the ``K0 + Omega^2 K2`` form (K2 is empty): the model is valid at this speed.
 
+    With a free root DOF the model is in hinge coordinates (`bladecli.model.hinges`, basis
+    `NonlinearBlade.root_basis`): the material part of the tangent (`jacobian` with
+    ``split``), which annihilates the rigid motions of the deflected blade, is assembled on
+    the relative coordinates only, ``Z K_m Z``; the rest of the tangent (geometric and load
+    stiffness, root springs) and M are transformed, ``T^T A T``. On a hingeless root T = I
+    and the tangent is used whole, as before.
+
     Args:
         blade: the blade.
         q: (n_dof,) state (an equilibrium at omega2, or the undeformed state).
         omega2: Omega^2 of the state, (rad/s)^2.
-        jacobian: dr/dq at (q, omega2) when already computed.
+        jacobian: dr/dq at (q, omega2) when already computed (a hingeless root only: the
+            hinge coordinates need its two parts).
 
     Returns:
         A `BladeModel` for `bladecli.solvers.eigen` at this speed (its ``tension``, the
         linear model's tension per Omega^2, is zero: the internal loads are in the state).
+
+    Raises:
+        ModelError: the round-off of the transformed part bounds a hinge frequency's error
+            above `hinges.ROUNDOFF_MAX` (`_check_roundoff`).
     """
-    J = blade.jacobian(q, omega2) if jacobian is None else jacobian
-    K = blade.local_tangent(q, J)
     M = blade.free_mass(q)
     free = blade.free
-    _check_roundoff(blade, K, M, omega2)
+    basis = blade.root_basis(q)
+    if basis.identity:
+        J = blade.jacobian(q, omega2) if jacobian is None else jacobian
+        K = blade.local_tangent(q, J)
+        model_basis = None
+    else:
+        J_m, J_r = blade.jacobian(q, omega2, None, True)
+        K_r = blade.local_tangent(q, J_r)
+        _check_roundoff(blade, K_r, M, omega2, basis)
+        K = (basis.material(blade.local_tangent(q, J_m)) + basis.congruence(K_r)).tocsr()
+        K.sort_indices()
+        M = basis.congruence(M)
+        model_basis = basis
     K2 = sp.csr_matrix((np.zeros_like(K.data), K.indices, K.indptr), shape=K.shape)
     tension = np.zeros((blade.mesh.n_elements, 2))  # not a K0 + Omega^2 K2 model: unused
     return BladeModel(spec=blade.spec, mesh=blade.mesh, M=M, K0=K, K2=K2, free=free,
-                      tension=tension, body_arrays=blade.bodies)
+                      tension=tension, body_arrays=blade.bodies, basis=model_basis)
 
 
-def _check_roundoff(blade: NonlinearBlade, K: sp.csr_matrix, M: sp.csr_matrix,
-                    omega2: float) -> None:
-    """Refuse a tangent whose round-off on the hinge modes exceeds `hinges.ROUNDOFF_MAX`.
+def _check_roundoff(blade: NonlinearBlade, K_rest: sp.csr_matrix, M: sp.csr_matrix,
+                    omega2: float, basis: RootBasis) -> None:
+    """Refuse a model whose round-off on the hinge modes exceeds `hinges.ROUNDOFF_MAX`.
 
-    The tangent about a steady state is in nodal DOFs: its material part vanishes on a rigid
-    hinge motion only to eps |K| (`bladecli.model.hinges`; the linear model of a straight blade
-    has hinge coordinates instead). Where that round-off could move a hinge frequency by more
-    than `hinges.ROUNDOFF_MAX`, a ModelError says so instead of a wrong number.
+    In hinge coordinates the material part of the tangent is zero on the hinge coordinates by
+    construction; the rest (geometric and load stiffness: internal loads times O(1) factors,
+    Omega^2 times the bodies) is transformed, ``T^T K_rest T``, and its round-off bounds the
+    hinge frequencies' error (`hinges.roundoff_bound` of ``K_rest`` in the local nodal DOFs).
+    It is far below `hinges.ROUNDOFF_MAX` unless the internal loads are out of all proportion
+    to the hinge's stiffness; where it is not, a ModelError says so instead of a wrong number.
+
+    Args:
+        blade: the blade.
+        K_rest: the non-material part of the tangent, local nodal free DOFs.
+        M: mass, local nodal free DOFs.
+        omega2: Omega^2, (rad/s)^2.
+        basis: the hinge coordinates (`NonlinearBlade.root_basis`).
     """
     free = blade.free
-    if not np.any(free < NDOF):
-        return
-    basis = RootBasis.of(blade.X - blade.X[0], free)
     springs = np.zeros(free.size)
     root = free < NDOF
     springs[root] = np.asarray(blade.spec.root_springs, dtype=float)[free[root]]
-    rho = roundoff_bound(K, M, basis, springs, omega2)
+    rho = roundoff_bound(K_rest, M, basis, springs, omega2)
     worst = int(np.argmax(rho))
     if rho[worst] <= ROUNDOFF_MAX:
         return
-    table = blade.spec.sections.D
-    names = ("EA", "GAy", "GAz", "GJ", "EIy", "EIz")
-    diag = np.abs(np.diagonal(table, axis1=1, axis2=2)).max(axis=0)
-    k = int(np.argmax(diag))
     factor = rho[worst] / ROUNDOFF_MAX
     dof = ("ux", "uy", "uz", "rx", "ry", "rz")[int(free[basis.root[worst]])]
     raise ModelError(
-        f"blade {blade.spec.name!r} is beyond double precision about its steady state: with "
-        f"{names[k]} up to {diag[k]:.3g} on {blade.mesh.n_elements} elements, the round-off of "
-        f"the tangent stiffness on the rigid hinge motion ({dof}) bounds the error of its "
-        f"frequency at {rho[worst]:.1e}, {factor:.3g} times the {ROUNDOFF_MAX:.0e} allowed "
-        f"(the bound grows as elements^2 x {names[k]}). Lower {names[k]} (and the other "
-        f"axial/shear stiffnesses) by a factor of {factor:.3g} or more (a blade that stiff in "
-        "them behaves the same) or use fewer elements; the straight blade without precone, "
-        "prebend or sweep has hinge coordinates and no such limit "
+        f"blade {blade.spec.name!r} is beyond double precision about its steady state: on "
+        f"{blade.mesh.n_elements} elements the round-off of the geometric and centrifugal "
+        f"stiffness on the rigid hinge motion ({dof}) bounds the error of its frequency at "
+        f"{rho[worst]:.1e}, {factor:.3g} times the {ROUNDOFF_MAX:.0e} allowed: the internal "
+        "loads of the steady state are out of proportion to the hinge's stiffness (its spring "
+        "plus Omega^2 times the blade's inertia about it). Check the magnitudes of the "
+        "masses, the radius and the speed against the root springs, or use fewer elements "
         "(docs/theory.md, 'Hinge coordinates')")

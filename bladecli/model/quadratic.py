@@ -89,14 +89,19 @@ def steady_quadratic(blade: NonlinearBlade, q: np.ndarray, model: BladeModel,
     Args:
         blade: the geometrically exact blade.
         q: (n_dof,) the steady state.
-        model: its modal model (`bladecli.solvers.steady.modal_model`).
+        model: its modal model (`bladecli.solvers.steady.modal_model`); G1 and C are built
+            in its coordinates.
         coriolis: include the Coriolis forces; default the spec's ``coriolis``.
     """
     spec = blade.spec
     cor = spec.coriolis if coriolis is None else bool(coriolis)
     n = model.n_dof
-    G1 = steady_gyroscopic_matrix(blade, q) if cor else _empty(n)
+    # in the model's coordinates (`bladecli.model.hinges`): G1 inertia-sized, transformed;
+    # the structural damping a material operator, on the relative coordinates only; the root
+    # dampers act on the root rows and columns, which T leaves alone
+    G1 = model.congruence(steady_gyroscopic_matrix(blade, q)) if cor else _empty(n)
     C = root_damper_matrix(spec, model.free)
     if spec.damping_mu is not None:
-        C = C + steady_structural_damping_matrix(blade, q, np.asarray(spec.damping_mu))
+        C = C + model.material(steady_structural_damping_matrix(blade, q,
+                                                                np.asarray(spec.damping_mu)))
     return QuadraticModel(model, G1, C.tocsr(), spec.modal_damping, cor)

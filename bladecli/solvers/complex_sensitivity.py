@@ -186,7 +186,10 @@ def steady_quadratic_derivatives(blade: NonlinearBlade, state: SteadyState, qm: 
                             q, v)
         if moved is not None:
             dC = dC + moved
-    return QuadraticDerivatives(param, md.dM, md.dK0, dG1.tocsr(), dC.tocsr())
+    # in the model's coordinates with the T of the state held fixed, as `steady_derivatives`
+    basis = blade.root_basis(q)
+    return QuadraticDerivatives(param, md.dM, md.dK0, basis.congruence(dG1),
+                                basis.congruence(dC))
 
 
 def eigenvalue_derivatives(sol: ComplexEigenSolution, j: int,

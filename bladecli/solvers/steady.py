@@ -535,23 +535,37 @@ def steady_derivatives(blade: NonlinearBlade, state: SteadyState, param: Paramet
         state: its steady state (with its Jacobian).
         param: the parameter.
 
+    In hinge coordinates (a free root DOF, `bladecli.model.nonlinear.linearize`) the
+    derivatives are transformed with the T of the state, ``T^T dA T``: T moves with the state
+    too, but its change adds ``dT^T (K - lam M) T x + ...``, zero on an eigenpair, to every
+    eigenvalue derivative, so a T held fixed gives the same derivatives (every matrix must hold
+    it fixed alike: `bladecli.solvers.complex_sensitivity` does).
+
     Returns:
-        The derivatives on the free DOFs; ``dK0`` holds dK/dp at the state's speed (``dK2`` is
-        empty: the model is valid at that speed only).
+        The derivatives on the free DOFs, in the coordinates of `modal_model`; ``dK0`` holds
+        dK/dp at the state's speed (``dK2`` is empty: the model is valid at that speed only).
     """
     w2 = state.omega_rad_s**2
     q = state.q
     free = blade.free
     blade_p = parameter_blade(blade, param)
     v = state_derivative(blade, state, blade_p)
-    K_p = _full_tangent(blade_p, q, w2)
+    basis = blade.root_basis(q)
+    if basis.identity:
+        K_p = _full_tangent(blade_p, q, w2)[free][:, free]
+    else:
+        # dK/dp|_q: its material part (dD) annihilates the rigid hinge motions of the state
+        # as K's does, so it is assembled on the relative coordinates (`linearize`)
+        J_m, J_r = blade_p.jacobian(q, w2, None, True)
+        K_p = (basis.material(blade_p.local_tangent(q, J_m))
+               + basis.congruence(blade_p.local_tangent(q, J_r)))
     M_p = blade_p.mass_matrix(q)
     dK_q = along_state(lambda x: _full_tangent(blade, x, w2), blade, q, v)
     if dK_q is not None:
-        K_p = K_p + dK_q
+        K_p = K_p + basis.congruence(dK_q[free][:, free])
         M_p = M_p + along_state(blade.mass_matrix, blade, q, v)
-    dK = K_p[free][:, free].tocsr()
-    dM = M_p[free][:, free].tocsr()
+    dK = sp.csr_matrix(K_p)
+    dM = basis.congruence(M_p[free][:, free])
     return MatrixDerivatives(parameter=param, dM=dM, dK0=dK, dK2=sp.csr_matrix(dK.shape))
 
 

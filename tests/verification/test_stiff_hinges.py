@@ -47,20 +47,21 @@ MESHES = (12, 24, 48, 96, 192)
 
 
 def _spec(n: int, precone_deg: float = 0.0, coriolis: bool = False, EA: float = 1e14,
-          EI: float = 1e12):
+          EI: float = 1e12, root_radius: float = 0.0, origin: str = "apex"):
     s = uniform_spec(length=L, m=M, EIy=EI, EIz=EI, GJ=EI, EA=EA, GA=EA, Jx=1e-3, Jy=0.0,
-                     Jz=0.0, root="articulated", elements=n)
+                     Jz=0.0, root="articulated", elements=n, root_radius=root_radius)
     return dataclasses.replace(s, root_springs=(0.0, 0.0, 0.0, 0.0, KB, KZ),
-                               precone_deg=precone_deg, coriolis=coriolis)
+                               precone_deg=precone_deg, coriolis=coriolis,
+                               precone_origin=origin)
 
 
 def _tolerance(n: int) -> float:
     return 3e-4 * (20.0 / n) ** 2 + 3e-6
 
 
-def _exact(precone_deg: float, coriolis: bool) -> tuple[float, float]:
-    """(1F, 1L) in rad/s of the rigid blade."""
-    b0, wb, wz = coned_hinge_closed_form(0.0, L, M, np.deg2rad(precone_deg), W, KB, KZ)
+def _exact(precone_deg: float, coriolis: bool, e: float = 0.0) -> tuple[float, float]:
+    """(1F, 1L) in rad/s of the rigid blade, hinges at in-plane radius e."""
+    b0, wb, wz = coned_hinge_closed_form(e, L, M, np.deg2rad(precone_deg), W, KB, KZ)
     if not coriolis:
         return wb, wz
     G = 2.0 * W * I * np.sin(b0)
@@ -85,37 +86,42 @@ def test_straight_hinged_blade_converges(n: int, coriolis: bool) -> None:
     assert abs(r.by_label("1L").omega_rad_s / wl - 1.0) <= tol
 
 
-@pytest.mark.parametrize("coriolis", [False, True], ids=["normal", "coriolis"])
-@pytest.mark.parametrize("n", MESHES)
-def test_coned_stiff_hinged_blade_is_refused_not_wrong(n: int, coriolis: bool) -> None:
-    """EA = GA = 1e14 about the coned steady state: beyond double precision in nodal DOFs at
-    every mesh (bound 2.5e-4 at 12 elements, growing as n^2), so a ModelError names EA."""
-    blade = NonlinearBlade.of(_spec(n, 8.0, coriolis))
-    state = solve_steady(blade, W)
-    with pytest.raises(ModelError, match="EA") as info:
-        model = modal_model(blade, state)
-        if coriolis:
-            steady_quadratic(blade, state.q, model)
-    assert "beyond double precision" in str(info.value)
+E_HUB = 0.5
+"""Hub arm, m: root_radius of the offset-hinge cases (in-plane hinge radius E_HUB under
+``precone_origin: root``, E_HUB cos b_p under ``apex``)."""
+CONED = {"axis": (0.0, "apex", 0.0), "apex": (E_HUB, "apex", E_HUB * np.cos(np.deg2rad(8.0))),
+         "root": (E_HUB, "root", E_HUB)}
+"""(root_radius, precone_origin, in-plane hinge radius e of the closed form) of each case."""
 
 
-@pytest.mark.parametrize("coriolis", [False, True], ids=["normal", "coriolis"])
-@pytest.mark.parametrize("n", (12, 24))
-def test_coned_hinged_blade_within_precision_converges(n: int, coriolis: bool) -> None:
-    """EA = GA = 1e12, EI = 1e10 with 8 deg precone, on the meshes the round-off bound admits:
-    the closed form to the lumping error, plus the flexibility of EI = 1e10 (W^2 m L^4 / EI =
-    1e-3 on the flap mode before the lumping; measured 1.2e-5 at 96 elements), 3e-5."""
-    spec = _spec(n, 8.0, coriolis, EA=1e12, EI=1e10)
-    blade = NonlinearBlade.of(spec)
+def _coned(n: int, case: str, coriolis: bool) -> tuple[float, float]:
+    """Relative errors of 1F and 1L of the stiff blade with 8 deg precone."""
+    root_radius, origin, e = CONED[case]
+    blade = NonlinearBlade.of(_spec(n, 8.0, coriolis, root_radius=root_radius, origin=origin))
     state = solve_steady(blade, W)
     model = modal_model(blade, state)
+    assert model.basis is not None  # hinge coordinates about the steady state
     rpm = rad_s_to_rpm(W)
     r = (complex_modes(steady_quadratic(blade, state.q, model), rpm=rpm, count=3) if coriolis
          else modes(model, rpm=rpm, count=3))
-    wf, wl = _exact(8.0, coriolis)
-    tol = _tolerance(n) + 3e-5
-    assert abs(r.by_label("1F").omega_rad_s / wf - 1.0) <= tol
-    assert abs(r.by_label("1L").omega_rad_s / wl - 1.0) <= tol
+    wf, wl = _exact(8.0, coriolis, e)
+    return r.by_label("1F").omega_rad_s / wf - 1.0, r.by_label("1L").omega_rad_s / wl - 1.0
+
+
+@pytest.mark.parametrize("case", sorted(CONED))
+@pytest.mark.parametrize("coriolis", [False, True], ids=["normal", "coriolis"])
+@pytest.mark.parametrize("n", MESHES)
+def test_coned_stiff_hinged_blade_converges(n: int, coriolis: bool, case: str) -> None:
+    """EA = GA = 1e14 about the coned steady state (8 deg precone; hinges on the axis, or at a
+    hub arm of 0.5 m with the precone from the apex or from the root): the hinge coordinates of
+    the steady state (`NonlinearBlade.root_basis`, the material tangent on the relative
+    coordinates only) leave the lumping error alone, as on the straight blade. Before them the
+    round-off bound was 2.5e-4 at 12 elements (growing as n^2) and the model was refused; with
+    the check bypassed the 1L error was -9.5e-4 at 24 elements and +5.1e-3 at 192."""
+    ef, el = _coned(n, case, coriolis)
+    tol = _tolerance(n)
+    assert abs(ef) <= tol
+    assert abs(el) <= tol
 
 
 def test_material_stiffness_annihilates_the_rigid_hinge_motions() -> None:
