@@ -1109,7 +1109,8 @@ def linearize(blade: NonlinearBlade, q: np.ndarray, omega2: float,
 
     Raises:
         ModelError: the round-off of the transformed part bounds a hinge frequency's error
-            above `hinges.ROUNDOFF_MAX` (`_check_roundoff`).
+            above `hinges.ROUNDOFF_MAX` (`_check_roundoff`), or the state's hinge equilibrium
+            is resolved worse than that (`_check_state`).
     """
     M = blade.free_mass(q)
     free = blade.free
@@ -1122,6 +1123,7 @@ def linearize(blade: NonlinearBlade, q: np.ndarray, omega2: float,
         J_m, J_r = blade.jacobian(q, omega2, None, True)
         K_r = blade.local_tangent(q, J_r)
         _check_roundoff(blade, K_r, M, omega2, basis)
+        _check_state(blade, q, omega2, basis, M)
         K = (basis.material(blade.local_tangent(q, J_m)) + basis.congruence(K_r)).tocsr()
         K.sort_indices()
         M = basis.congruence(M)
@@ -1169,3 +1171,55 @@ def _check_roundoff(blade: NonlinearBlade, K_rest: sp.csr_matrix, M: sp.csr_matr
         "plus Omega^2 times the blade's inertia about it). Check the magnitudes of the "
         "masses, the radius and the speed against the root springs, or use fewer elements "
         "(docs/theory.md, 'Hinge coordinates')")
+
+
+def _check_state(blade: NonlinearBlade, q: np.ndarray, omega2: float, basis: RootBasis,
+                 M: sp.csr_matrix) -> None:
+    """Refuse a steady state whose hinge angles double precision does not resolve.
+
+    The hinge equation of the state is the moment of every node's equation about the hinge,
+    ``(T^T R^T r)_d`` (`root_basis`): internal loads cancel in it, so what is left at a solved
+    state is the round-off of the internal loads (eps times EA times the strains' terms, and
+    eps EI over the element length), summed over the nodes. Divided by the hinge's own
+    stiffness (its spring plus Omega^2 r_d^T M r_d, as in `hinges.roundoff_bound`) it is the
+    Newton correction the hinge angle still lacks, rad; the frequencies about the state move
+    by about as much, relative (measured on the near-rigid blade of issue 22 with 8 deg
+    precone: 1e-15 at EA = 1e14, 1e-3 at 1e16 with errors of 2e-4 to 1e-3, 3e-2 at 1e18 with
+    8e-3). Above `hinges.ROUNDOFF_MAX` a ModelError says so (hinge angles only).
+
+    Args:
+        blade: the blade. q: (n_dof,) the state. omega2: Omega^2, (rad/s)^2.
+        basis: its hinge coordinates. M: mass, local nodal free DOFs.
+    """
+    free = blade.free
+    rows = (blade.row_transform(q) @ blade.residual(q, omega2))[free]
+    hinge = rows + basis.N.T @ rows  # T^T r
+    k = np.asarray(blade.spec.root_springs, dtype=float)
+    worst, where = 0.0, -1
+    for j in basis.root:
+        d = int(free[j])
+        if d < 3:
+            continue
+        e = np.zeros(basis.n)
+        e[j] = 1.0
+        r = basis.physical(e)
+        stiffness = omega2 * float(r @ (M @ r)) + abs(float(k[d]))
+        if stiffness > 0.0 and abs(hinge[j]) / stiffness > worst:
+            worst, where = abs(float(hinge[j])) / stiffness, d
+    if worst <= ROUNDOFF_MAX:
+        return
+    table = blade.spec.sections.D
+    names = ("EA", "GAy", "GAz", "GJ", "EIy", "EIz")
+    diag = np.abs(np.diagonal(table, axis1=1, axis2=2)).max(axis=0)
+    big = int(np.argmax(diag))
+    dof = ("ux", "uy", "uz", "rx", "ry", "rz")[where]
+    raise ModelError(
+        f"blade {blade.spec.name!r} is beyond double precision about its steady state: with "
+        f"{names[big]} up to {diag[big]:.3g} on {blade.mesh.n_elements} elements, the "
+        f"round-off of the internal loads leaves the hinge angle ({dof}) of the steady state "
+        f"uncertain by {worst:.1e} rad (the frequencies by about as much, relative), more "
+        f"than the {ROUNDOFF_MAX:.0e} allowed. Lower {names[big]} and the other very large "
+        "section stiffnesses (a blade that stiff in them behaves the same; the round-off "
+        "grows faster than the stiffness, so a factor of 10 may already do: on the rigid "
+        "blade of issue 22 EA = 1e15 passes, 1e16 does not) (docs/theory.md, "
+        "'Hinge coordinates')")

@@ -109,6 +109,7 @@ def _run(spec: BladeSpec) -> dict:
     x, _, _ = blade.configuration(state.q[None])
     d = np.linalg.norm(blade.X - blade.X[0], axis=1)
     out = {"blade": blade, "model": model, "root": blade.X[0].copy(),
+           "residual": state.residual,
            "I": float(np.sum(blade.bodies.m * d**2)), "S1": float(np.sum(blade.bodies.m * d))}
     normal = modes(model, rpm=RPM, count=2)
     out["labels"] = [m.label for m in normal.modes]
@@ -194,8 +195,12 @@ def test_apex_at_e_over_cos_bp_is_the_root_blade_shifted_along_the_shaft(root: d
     """``apex`` with root_radius e / cos b_p has its hinges at in-plane radius e, e tan b_p
     above the rotor plane: the same blade as ``root`` with e, shifted along the rotation axis,
     which neither the centrifugal nor the Coriolis forces see. The modes agree to round-off
-    (ro of both, x 4 for two draws), the coning to the steady state's (1e-12): the basis of the
-    exports' conversion (`blade export elastodyn` of a ``root`` deck)."""
+    (ro of both, x 4 for two draws) plus what the two steady states' own errors give (their
+    relative residuals, 2e-9, bound the relative error of the loads and so of the stiffness
+    about the hinges, half of it on a frequency; measured 7e-12, the change of the frequencies
+    when Newton is run on to 1e-15), the coning to the steady state's (1e-12): the basis of the
+    exports' conversion (`blade export elastodyn` of a ``root`` deck). (Before the hinge
+    coordinates of the steady state, ro of the nodal tangent, 1e-11, hid the state's part.)"""
     r10 = root[1e10]
     a10 = _run(_spec(1e10, "apex", E / np.cos(BP)))
     diff = a10["values"] / r10["values"] - 1.0
@@ -205,7 +210,8 @@ def test_apex_at_e_over_cos_bp_is_the_root_blade_shifted_along_the_shaft(root: d
           f"; round-off {ro}")
     assert a10["root"][0] == pytest.approx(E, rel=4 * EPS)
     assert abs(diff[0]) <= 1e-12 and abs(tip) <= 1e-12
-    assert np.all(np.abs(diff[1:3]) <= 4.0 * ro)
+    state = 0.5 * (r10["residual"] + a10["residual"])
+    assert np.all(np.abs(diff[1:3]) <= 4.0 * ro + state)
 
 
 @pytest.mark.parametrize("zeta", [0.0, 0.1])

@@ -24,6 +24,7 @@ hinge frequency exceeds 1e-5 the model is refused (`ModelError`, exit 1), never 
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -36,7 +37,7 @@ from bladecli.model.quadratic import steady_quadratic, straight_quadratic
 from bladecli.model.spec import uniform_spec
 from bladecli.solvers.complex_modes import complex_modes
 from bladecli.solvers.eigen import modes
-from bladecli.solvers.steady import modal_model, solve_steady
+from bladecli.solvers.steady import SteadyState, modal_model, solve_steady
 from bladecli.units import rad_s_to_rpm
 from bladecli.verification.problems import coned_hinge_closed_form
 
@@ -122,6 +123,98 @@ def test_coned_stiff_hinged_blade_converges(n: int, coriolis: bool, case: str) -
     tol = _tolerance(n)
     assert abs(ef) <= tol
     assert abs(el) <= tol
+
+
+def _flexible_coned(n: int = 20) -> tuple[NonlinearBlade, SteadyState]:
+    """A soft, twisted, coned articulated blade (deflected well beyond the rigid blade: hinge
+    angles and bending rotations of 1e-2) at its steady state, Omega = 30 rad/s."""
+    s = uniform_spec(length=5.0, root_radius=0.3, m=10.0, EIy=1e4, EIz=1e5, GJ=1e4, EA=1e9,
+                     GA=1e9, Jx=0.05, Jy=0.0, Jz=0.05, root="articulated", elements=n,
+                     twist_deg=-10.0)
+    s = dataclasses.replace(s, root_springs=(0.0, 0.0, 0.0, 0.0, 1e4, 5e3), precone_deg=8.0)
+    blade = NonlinearBlade.of(s)
+    return blade, solve_steady(blade, 30.0)
+
+
+@pytest.mark.parametrize("case", ["stiff", "flexible"])
+def test_steady_material_tangent_annihilates_the_rigid_hinge_motions(case: str) -> None:
+    """What `linearize` rests on about a steady state, in the local-frame DOFs of the model:
+    the material part of the tangent (`jacobian(split=True)`) annihilates the rigid hinge
+    motions of the deflected blade (`root_basis`).
+
+    From the left exactly (the fluxes of eq. N3 balance for any section loads): to round-off,
+    eps |K_m| |r| (measured 2e-16 and 4e-16 of |K_m| max|r|; 50 eps allowed). From the right
+    up to the interpolation of rotation vectors, which is not objective (Crisfield and Jelenic
+    1999): theta_k = sum N_i theta_i does not carry the rigid turn T(theta_i)^-1 w of the nodes
+    into T(theta_k)^-1 w. On the near-rigid blade the rotation vectors are uniform to 5e-8 and
+    K_m r is round-off (6e-14 of |K_m| max|r|: the sum of 18 products of EA / h and L per
+    entry, 1e-12 allowed); on the soft blade (rotation vectors varying by 2e-2) it is 2.4e-8,
+    1e-7 allowed. The split itself is exact: the parts add up to the Jacobian to round-off."""
+    if case == "stiff":
+        blade = NonlinearBlade.of(_spec(24, 8.0))
+        q, w2 = solve_steady(blade, W).q, W**2
+    else:
+        (blade, state), w2 = _flexible_coned(), 900.0
+        q = state.q
+    J_m, J_r = blade.jacobian(q, w2, None, True)
+    J = blade.jacobian(q, w2)
+    assert abs(J_m + J_r - J).max() <= 4 * np.finfo(float).eps * abs(J).max()
+    K_m = blade.local_tangent(q, J_m)
+    basis = blade.root_basis(q)
+    R = basis.physical(np.eye(basis.n)[:, basis.root])
+    scale = abs(K_m).max() * np.abs(R).max()
+    assert np.abs(R.T @ K_m).max() <= 50 * np.finfo(float).eps * scale
+    assert np.abs(K_m @ R).max() <= (1e-12 if case == "stiff" else 1e-7) * scale
+
+
+def test_steady_hinge_coordinates_keep_a_soft_blade_s_frequencies() -> None:
+    """On the soft coned blade (well within double precision in nodal DOFs) the model in hinge
+    coordinates has the eigenvalues of the nodal tangent, up to the non-objective part of K_m r
+    that the coordinates drop (previous test): measured 3.9e-8 (1F) at 10 elements, 7e-9 at 20,
+    5e-9 at 40 (the nodal model's round-off is of that order too); 1e-7 allowed."""
+    import scipy.linalg as sl
+
+    blade, state = _flexible_coned(10)
+    q = state.q
+    J_m, J_r = blade.jacobian(q, 900.0, None, True)
+    K_m, K_r = blade.local_tangent(q, J_m), blade.local_tangent(q, J_r)
+    basis = blade.root_basis(q)
+    Mq = basis.congruence(blade.free_mass(q)).toarray()
+    nodal = basis.congruence(K_m + K_r).toarray()
+    model = modal_model(blade, state)
+    assert model.basis is not None
+
+    def lowest(K: np.ndarray) -> np.ndarray:
+        w = sl.eigvals(K, Mq)
+        return np.sort(np.sqrt(np.abs(w[np.isfinite(w)].real)))[:4]
+
+    np.testing.assert_allclose(lowest(model.K0.toarray()), lowest(nodal), rtol=1e-7)
+
+
+def test_coned_blade_beyond_double_precision_exits_1(tmp_path: Path) -> None:
+    """EA = GA = 1e16, EI = GJ = 1e14 with 8 deg precone (decks/uniform-articulated.yaml
+    otherwise): the round-off of the internal loads leaves the steady hinge angle uncertain by
+    3e-3 rad (`nonlinear._check_state`; on the blade above at such stiffness the frequencies
+    were off by 2e-4 to 1e-3): refused, exit 1, naming EA; never a wrong number."""
+    from typer.testing import CliRunner
+
+    from bladecli.cli import app
+    from bladecli.verification.problems import deck_path
+
+    text = deck_path("uniform-articulated.yaml").read_text()
+    text = text.replace("  pitch: 0.0", "  precone: 8.0\n  pitch: 0.0", 1)
+    for key, value in (("EA", "1.0e11"), ("GAy", "1.0e11"), ("GAz", "1.0e11"), ("GJ", "1.0e5"),
+                       ("EIy", "1.0e5"), ("EIz", "1.0e6")):
+        big = "1.0e16" if key.startswith(("EA", "GA")) else "1.0e14"
+        text = text.replace(f"    {key}: {value} ", f"    {key}: {big} ", 1)
+    deck = tmp_path / "stiff.yaml"
+    deck.write_text(text)
+    res = CliRunner().invoke(app, ["modes", str(deck), "--no-plot", "--out", str(tmp_path)])
+    assert res.exit_code == 1
+    assert "beyond double precision" in res.output and "EA up to 1e+16" in res.output
+    with pytest.raises(ModelError, match="hinge angle"):
+        blade = NonlinearBlade.of(_spec(24, 8.0, EA=1e16, EI=1e14))
+        modal_model(blade, solve_steady(blade, W))
 
 
 def test_material_stiffness_annihilates_the_rigid_hinge_motions() -> None:
