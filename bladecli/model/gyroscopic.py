@@ -27,7 +27,8 @@ displacement and rotation increment in the deflected node frame R_n, in which th
 own m, s, J, so the block is (C2) with the angular velocity R_n^T e_z Omega; the root's
 coordinates (coned-frame displacement, hinge angles) are mapped onto its body as its mass
 block is (`NonlinearBlade.root_body_map`). The steady state has no velocity, so its
-linearisation adds nothing else.
+linearisation adds nothing else. `steady_gyroscopic_matrix` is in those nodal DOFs;
+`bladecli.model.quadratic.steady_quadratic` maps it to the model's hinge coordinates.
 """
 
 from __future__ import annotations

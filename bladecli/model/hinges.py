@@ -41,6 +41,13 @@ stress-sized, so the products are benign. The eigenvalues are those of the nodal
 transformation is a congruence with an invertible T), the eigenvectors are mapped back by
 `RootBasis.physical`.
 
+About a steady state (`bladecli.model.nonlinear`, precone, prebend, sweep) the rigid motions
+are those of the deflected blade in the local-frame DOFs of its linear model
+(`NonlinearBlade.root_basis`, built with `RootBasis.of_motions`), and the material part of the
+tangent is split from the rest where the tangent is built (`NonlinearBlade.jacobian` with
+``split``): Z K_m Z + T^T K_r T (`bladecli.model.nonlinear.linearize`; docs/theory.md "Hinge
+coordinates" for why K_m r_d = 0 holds there up to the interpolation of rotation vectors).
+
 On a hingeless root (no free root DOF) T = I and nothing changes.
 """
 

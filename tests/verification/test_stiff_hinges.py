@@ -17,8 +17,12 @@ EI = 1e12 on the flap mode, a third of it on the frequency) and the solver (1e-9
 hinge coordinates of `bladecli.model.hinges` the 1L error was -1.1e-3 at 24 elements and
 -2.5e-2 at 192 (the round-off eps n^3 EA of the material stiffness on the hinge motion).
 
-About a steady state (precone) the tangent is in nodal DOFs; where its round-off bound on a
-hinge frequency exceeds 1e-5 the model is refused (`ModelError`, exit 1), never a wrong number.
+About a steady state (precone) the model has hinge coordinates too (`NonlinearBlade.
+root_basis`: the rigid hinge motions of the deflected blade, the material tangent on the
+relative coordinates only) and converges the same way, with the closed form of the coned blade
+(hinges on the axis, or at a hub arm e with ``precone_origin`` apex, in-plane radius e cos b_p,
+or root, e). What double precision cannot resolve there is the steady hinge angle of a blade
+far stiffer still (EA = 1e16): refused (`ModelError`, exit 1), never a wrong number.
 """
 
 from __future__ import annotations
