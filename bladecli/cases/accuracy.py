@@ -41,10 +41,9 @@ MAX_ELEMENTS = 1000
 """Default element limit of a refinement to a tolerance (`refine_to_tol`)."""
 
 COARSE_STEADY_TOL = FANPLOT_TOL
-"""Steady-state tolerance on the half mesh, whose eigenpairs are unpolished (~1e-7), as a fan
-plot's: 1 or 2 Newton iterations fewer (of 6 to 10; 10 to 20% of the half mesh's model). The
-estimates of the coned decks move by at most 1.4e-4 of themselves (measured, decks/ at 20 and
-40 elements), far inside the 1/3 to 3x the estimate is trusted to."""
+"""Steady-state tolerance on the half and quarter meshes and the reference: the default one
+(a tolerance of 1e-8 moved IEA-10 MW's 1F by 2.2e-5 on the automatic mesh, more than its
+discretisation error: issue 22, `bladecli.solvers.steady.FANPLOT_TOL`)."""
 
 SAFETY = 1.15
 """The refined element count is this times the second-order prediction n sqrt(e / tol): the

@@ -69,9 +69,12 @@ RTOL = 1e-11
 """Relative residual accepted at once."""
 STEP_RTOL = 1e-10
 """A Newton (or chord) step below this fraction of the state ends the iteration."""
-FANPLOT_TOL = 1e-8
-"""Steady-state tolerance of a fan plot: the state (and so K) to 1e-8 relative moves the
-frequencies by ~1e-8, below the ~1e-7 of a fan plot's unpolished eigenpairs."""
+FANPLOT_TOL: float | None = None
+"""Steady-state tolerance of a fan plot: the default ones (`RTOL`, `STEP_RTOL`, `REUSE_RTOL`).
+It was 1e-8 on the assumption that the state to 1e-8 moves the frequencies by ~1e-8; on a blade
+stiff in extension (IEA-10 MW, EA = 1.2e17 N) a state change of 1e-8 of itself is an axial
+strain error EA times larger than the tension's share, and 1F moved by 2.2e-5 (the fan plot
+0.4094391 Hz at 5 rpm against `blade modes` 0.4094479; issue 22)."""
 REUSE_RTOL = 1e-9
 """An exact tangent taken at a state within this fraction of the solution is the tangent of the
 solution (for the modes): its error is of the order of the difference, 1e-9 relative."""
