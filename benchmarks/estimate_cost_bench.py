@@ -31,8 +31,8 @@ from bladecli.cases import accuracy
 from bladecli.cases.runner import modal_model, run_modes
 from bladecli.deck.convert import to_spec
 from bladecli.deck.load import load_deck
-from bladecli.solvers.eigen import modes as solve_modes
 from bladecli.model.automesh import base_counts, family_base, family_spec
+from bladecli.solvers.eigen import modes as solve_modes
 from bladecli.solvers.extrapolate import COARSE_MARGIN
 from bladecli.solvers.roundoff import roundoff_bounds
 

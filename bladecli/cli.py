@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import inspect
 import json
+import math
 import sys
 from collections.abc import Iterable
 from enum import StrEnum
@@ -168,9 +169,9 @@ def modes(
     Every normal mode carries a bound of its relative error (discretisation and round-off) and,
     where the meshes show second-order convergence, a signed estimate: from the deck's mesh
     and its nested half and quarter (the automatic mesh, mesh: auto, is built for that), or
-    against the automatic mesh when the deck's mesh is not of that family. Writes modes.csv, modes.json,
-    steady.csv (the state the modes are linearised about: the deflected axis of a coned,
-    prebent or swept blade) and modes.png into the output folder. With Coriolis forces
+    against the automatic mesh when the deck's mesh is not of that family. Writes modes.csv,
+    modes.json, steady.csv (the state the modes are linearised about: the deflected axis of a
+    coned, prebent or swept blade) and modes.png into the output folder. With Coriolis forces
     (--coriolis or physics.coriolis) or damping (root_dampers, physics.structural_damping) the
     modes are complex: eigenvalue, damping ratio and damped frequency per mode, and
     mode_shapes.csv (magnitude and phase of every DOF); they carry no error estimate.
@@ -416,7 +417,8 @@ def fanplot(
     tol: TolOpt = None,
     max_elements: MaxElementsOpt = None,
     no_estimate: Annotated[
-        bool, typer.Option("--no-estimate", help="Skip the error bounds and estimates at the end speeds.")
+        bool, typer.Option("--no-estimate",
+                           help="Skip the error bounds and estimates at the end speeds.")
     ] = False,
 ) -> None:
     """Fan plot (Campbell diagram): modes tracked across an RPM sweep, n/rev crossings, margins.
@@ -470,7 +472,7 @@ def fanplot(
             continue
         worst = acc.worst()
         bounds = [] if acc.error_bound is None else [float(b) for b in acc.error_bound]
-        finite = [(b, j) for j, b in enumerate(bounds) if b == b and b != float("inf")]
+        finite = [(b, j) for j, b in enumerate(bounds) if math.isfinite(b)]
         label = r.modes[max(finite)[1]].label if finite else "—"
         _out.print(f"error bounds at {r.rpm:g} RPM ({r.elements} elements): largest "
                    f"{worst:.2g} ({label}; relative; every mode's bound and signed estimate "
@@ -740,7 +742,8 @@ def sweep_command(
 
     Every variant is built from the validated deck and validated again. Writes sweep.csv (one
     row per variant: its values, status, error, every frequency by label and its relative error
-    bound), sweep.json and sweep.png. A variant that fails to solve is recorded with its error; the exit code is then 1.
+    bound), sweep.json and sweep.png. A variant that fails to solve is recorded with its error;
+    the exit code is then 1.
 
     Examples: blade sweep decks/isakson-eisley.yaml --vary twist=0:90:10;
     blade sweep decks/paper-table1.yaml --samples 200 --scatter EIy=5%,m=2% --seed 1

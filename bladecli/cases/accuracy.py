@@ -19,10 +19,7 @@ from bladecli.cases.runner import modal_model
 from bladecli.deck.schema import Deck
 from bladecli.errors import DeckError, ToleranceError
 from bladecli.limits import elements_problem
-from bladecli.model.assembly import BladeModel, Mesh, breakpoints
-from bladecli.model.spec import BladeSpec
-from bladecli.results import ErrorEstimate, ModesResult
-from bladecli.solvers.eigen import modes as solve_modes
+from bladecli.model.assembly import BladeModel, Mesh
 from bladecli.model.automesh import (
     REFINEMENT,
     auto_spec,
@@ -32,10 +29,13 @@ from bladecli.model.automesh import (
     is_auto,
     refined_base,
 )
+from bladecli.model.spec import BladeSpec
+from bladecli.results import ErrorEstimate, ModesResult
+from bladecli.solvers.eigen import modes as solve_modes
 from bladecli.solvers.extrapolate import COARSE_MARGIN, MAC_MIN, match_modes
 from bladecli.solvers.roundoff import roundoff_bounds
-from bladecli.units import rad_s_to_hz
 from bladecli.solvers.steady import FANPLOT_TOL
+from bladecli.units import rad_s_to_hz
 
 MAX_ELEMENTS = 1000
 """Default element limit of a refinement to a tolerance (`refine_to_tol`)."""
@@ -344,7 +344,6 @@ def refine_to_tol(spec: BladeSpec, rpm: float | None, count: int, tol: float, *,
             REFINEMENT * base0.sum() * 2 * k <= max_elements:
         k *= 2
     history: list[tuple[int, float]] = []
-    previous: ModesResult | None = None
     best: tuple[float, ModesResult] | None = None
     while True:
         result, _ = solve_with_estimate(auto_spec(spec, k * base0), rpm, count, method)
@@ -364,7 +363,6 @@ def refine_to_tol(spec: BladeSpec, rpm: float | None, count: int, tol: float, *,
                      max_elements // (REFINEMENT * int(base0.sum())))
         if k_next <= k:
             break
-        previous = result
         k = k_next
     if not met and best is not None and best[0] < worst:
         # round-off grows with the mesh: a finer mesh can have the larger bound; report the

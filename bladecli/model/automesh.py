@@ -24,6 +24,7 @@ bounded against the automatic mesh (`bladecli.cases.accuracy`).
 from __future__ import annotations
 
 import dataclasses
+import itertools
 
 import numpy as np
 
@@ -75,7 +76,7 @@ def interval_counts(spec: BladeSpec, mesh: Mesh) -> np.ndarray | None:
     counts = np.diff(idx)
     if np.any(counts < 1):
         return None
-    for a, b in zip(idx[:-1], idx[1:], strict=True):
+    for a, b in itertools.pairwise(idx):
         h = np.diff(ends[a:b + 1])
         if np.max(h) - np.min(h) > 1e-9 * max(float(np.max(h)), 1e-300):
             return None

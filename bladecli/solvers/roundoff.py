@@ -15,7 +15,8 @@ Rounding errors are modelled instead as independent, zero-mean and bounded (High
 "A new approach to probabilistic rounding error analysis", SIAM J. Sci. Comput. 41(5), 2019);
 Hoeffding's inequality then bounds the sum with probability at least 1 - `FAILURE_PROBABILITY`:
 
-    |d lambda| <= u_e sqrt(2 ln(2 / delta)) sqrt(sum_ij (K_ij x_i x_j)^2 + lambda^2 (M_ij x_i x_j)^2)
+    |d lambda| <= u_e sqrt(2 ln(2 / delta))
+                  sqrt(sum_ij (K_ij x_i x_j)^2 + lambda^2 (M_ij x_i x_j)^2)
 
 and |d f| / f = |d lambda| / (2 lambda). On the near-rigid hinged blade of issue 22 (EA = 1e14 N)
 this bound is 3 to 6 times the measured error at 12 to 192 elements; on the gallery decks it

@@ -65,11 +65,14 @@ def test_gallery_bound_and_estimate_against_the_converged_deck_slow(name: str) -
     _check(name)
 
 
-@pytest.mark.parametrize("elements", [16, 20])
-def test_explicit_uniform_mesh_is_bounded_against_the_automatic_one(elements: int) -> None:
+@pytest.mark.parametrize(("name", "elements"), [("iea34", 16), ("iea34", 20), ("iea10", 20)])
+def test_explicit_uniform_mesh_is_bounded_against_the_automatic_one(name: str,
+                                                                    elements: int) -> None:
     # issue 22: `--elements 16` on NREL 5MW printed 1L -3.9e-3 against +6e-4 true; an explicit
-    # mesh with rows inside elements has no signed estimate, and its bound holds
-    deck = load_deck(GALLERY / "iea34.yaml")
+    # mesh with rows inside elements has no signed estimate, and its bound holds. (IEA-10 at 20
+    # elements caught the reference solved to a loose steady-state tolerance: its 1F bound
+    # 9.8e-4 against a true error of 1.0e-3.)
+    deck = load_deck(GALLERY / f"{name}.yaml")
     spec = to_spec(deck, elements=elements)
     result, _ = solve_with_estimate(spec, None, 6)
     acc = result.accuracy
