@@ -174,7 +174,8 @@ def modes(
     coned, prebent or swept blade) and modes.png into the output folder. With Coriolis forces
     (--coriolis or physics.coriolis) or damping (root_dampers, physics.structural_damping) the
     modes are complex: eigenvalue, damping ratio and damped frequency per mode, and
-    mode_shapes.csv (magnitude and phase of every DOF); they carry no error estimate.
+    mode_shapes.csv (magnitude and phase of every DOF); their bound and estimate are those of
+    the damped frequency.
 
     Example: blade modes decks/paper-table1.yaml --rpm 387 --count 8 --tol 1e-4
     """
@@ -445,11 +446,10 @@ def fanplot(
         with writers.DelayedProgress(_err) as progress:
             result = run_fanplot(d, speeds, count=count, elements=elements, max_n=nrev,
                                  progress=None if json_out else progress, coriolis=coriolis)
-        complex_modes = any(m.damping_ratio is not None for m in result.modes)
-        ends = () if no_estimate or complex_modes else speed_estimates(
+        ends = () if no_estimate else speed_estimates(
             d, (speeds[0], speeds[-1]), count,
             elements=None if d.mesh.tol is not None else elements,
-            mesh_elements=result.elements)
+            mesh_elements=result.elements, coriolis=coriolis)
     except BladeError as exc:
         raise _fail(exc) from None
     folder = out if out is not None else Path("results") / deck.stem

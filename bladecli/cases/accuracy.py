@@ -12,14 +12,15 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from bladecli.cases.runner import modal_model
+from bladecli.cases.runner import modal_model, with_coriolis
 from bladecli.deck.schema import Deck
 from bladecli.errors import DeckError, ToleranceError
 from bladecli.limits import elements_problem
-from bladecli.model.assembly import BladeModel, Mesh
+from bladecli.model.assembly import BladeModel, Mesh, build_mesh
 from bladecli.model.automesh import (
     REFINEMENT,
     auto_spec,
@@ -33,9 +34,13 @@ from bladecli.model.spec import BladeSpec
 from bladecli.results import ErrorEstimate, ModesResult
 from bladecli.solvers.eigen import modes as solve_modes
 from bladecli.solvers.extrapolate import COARSE_MARGIN, MAC_MIN, match_modes
-from bladecli.solvers.roundoff import roundoff_bounds
+from bladecli.solvers.roundoff import complex_roundoff_bounds, roundoff_bounds
 from bladecli.solvers.steady import FANPLOT_TOL
-from bladecli.units import rad_s_to_hz
+from bladecli.units import rad_s_to_hz, rpm_to_rad_s
+
+if TYPE_CHECKING:
+    from bladecli.model.quadratic import QuadraticModel
+    from bladecli.solvers.complex_modes import ComplexEigenSolution
 
 MAX_ELEMENTS = 1000
 """Default element limit of a refinement to a tolerance (`refine_to_tol`)."""
@@ -75,17 +80,34 @@ class _Partners:
     elements: int
 
 
+def _solve_on(spec: BladeSpec, rpm: float | None, count: int, *, complex_: bool,
+              roundoff: bool) -> tuple[ModesResult, np.ndarray | None]:
+    """The modes of a mesh of the family (unpolished unless their round-off bound is needed,
+    whose complex form needs the left vectors of the polish), and that bound."""
+    if complex_:
+        from bladecli.cases.runner import quadratic_model
+        from bladecli.solvers.complex_modes import modes_of, solve_complex
+
+        qm, _ = quadratic_model(spec, rpm)
+        omega = rpm_to_rad_s(spec.rpm if rpm is None else float(rpm))
+        sol = solve_complex(qm, omega, min(count, qm.model.n_inertial), refine=roundoff,
+                            left=roundoff)
+        result = modes_of(qm, sol, omega)
+        return result, (complex_roundoff(qm, sol, omega) if roundoff else None)
+    model, _ = modal_model(spec, rpm, steady_tol=COARSE_STEADY_TOL)
+    result = solve_modes(model, rpm=rpm, count=min(count, model.n_inertial), refine=False)
+    return result, (_roundoff(model, result) if roundoff else None)
+
+
 def _coarse_partners(spec: BladeSpec, rpm: float | None, fine: ModesResult, counts: np.ndarray,
-                     solved: dict[tuple[int, ...], ModesResult]) -> _Partners:
+                     solved: dict[tuple[int, ...], ModesResult], complex_: bool) -> _Partners:
     """The modes of the row-aligned mesh of ``counts`` matched to those of ``fine``; a mesh in
     ``solved`` (by its counts) is not solved again, a new one is added to it."""
     key = tuple(int(c) for c in counts)
     coarse = solved.get(key)
     if coarse is None:
-        coarse_model, _ = modal_model(family_spec(spec, counts), rpm,
-                                      steady_tol=COARSE_STEADY_TOL)
-        count = min(len(fine.modes) + COARSE_MARGIN, coarse_model.n_inertial)
-        coarse = solve_modes(coarse_model, rpm=rpm, count=count, refine=False)
+        coarse, _ = _solve_on(family_spec(spec, counts), rpm, len(fine.modes) + COARSE_MARGIN,
+                              complex_=complex_, roundoff=False)
         solved[key] = coarse
     partner, mac = match_modes(fine, coarse, spec.length)
     lam = np.array([coarse.modes[p].omega_squared if p >= 0 else np.nan for p in partner])
@@ -94,12 +116,25 @@ def _coarse_partners(spec: BladeSpec, rpm: float | None, fine: ModesResult, coun
 
 
 def _roundoff(model: BladeModel, fine: ModesResult) -> np.ndarray:
+    """(modes,) round-off bound of every normal mode's frequency (`roundoff_bounds`)."""
     X = model.coordinates(np.stack([m.shape.ravel()[model.free] for m in fine.modes], axis=1))
     lam = np.array([m.omega_squared for m in fine.modes])
     return roundoff_bounds(model.stiffness(fine.omega_rad_s), model.M, X, lam)
 
 
-def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: BladeModel, *,
+def complex_roundoff(qm: QuadraticModel, sol: ComplexEigenSolution, omega: float
+                     ) -> np.ndarray:
+    """(modes,) round-off bound of every complex mode's damped frequency (relative), or NaN
+    without left vectors or for an overdamped mode (`complex_roundoff_bounds`)."""
+    if sol.left is None:
+        return np.full(sol.s.size, np.nan)
+    m = qm.model
+    return complex_roundoff_bounds(m.stiffness(omega), m.M, qm.damping(omega), sol.vectors,
+                                   sol.left, sol.s)
+
+
+def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult,
+             model: BladeModel | None, *, roundoff: np.ndarray | None = None,
              _depth: int = 0, _solved: dict[tuple[int, ...], ModesResult] | None = None
              ) -> ErrorEstimate:
     """Error estimate and error bound of every mode of ``fine`` (solved on ``model``).
@@ -114,11 +149,27 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: Blade
     automatic mesh is the deck's), by the triangle inequality:
     |f - f_exact| <= |f - f_ref| + bound(f_ref). The round-off of the assembled matrices
     (`bladecli.solvers.roundoff`) is added to every bound.
+
+    Complex modes (Coriolis, damping: ``fine`` has eigenvalues) are treated alike on their
+    damped frequency |Im s|, every mesh of the family solving the complex modes; their
+    round-off bound comes from the left vectors (``roundoff``, `complex_roundoff`); an
+    overdamped mode (|Im s| = 0) has no bound.
+
+    Args:
+        spec: the blade on the mesh of ``fine``.
+        rpm: rotor speed, rev/min.
+        fine: the modes.
+        model: the model they were solved on (normal modes: for their round-off bound), or
+            None with ``roundoff`` given.
+        roundoff: (modes,) their round-off bound, when already known (complex modes).
     """
     n = len(fine.modes)
+    complex_ = any(m.eigenvalue is not None for m in fine.modes)
     lam_f = np.array([m.omega_squared for m in fine.modes])
     f_f = fine.frequencies_hz
-    roundoff = _roundoff(model, fine)
+    if roundoff is None:
+        assert model is not None
+        roundoff = _roundoff(model, fine)
     est = np.full(n, np.nan)
     f_ex = np.full(n, np.nan)
     bound = np.full(n, np.nan)
@@ -126,15 +177,18 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: Blade
     coarse_hz = np.full(n, np.nan)
     mac = np.zeros(n)
     notes: list[str] = []
-    rigid = lam_f == 0.0
-    base = family_base(spec, model.mesh)
+    rigid = np.array([m.omega_squared == 0.0 and (m.eigenvalue is None or m.eigenvalue == 0)
+                      for m in fine.modes], dtype=bool)
+    overdamped = (lam_f == 0.0) & ~rigid
+    mesh = model.mesh if model is not None else build_mesh(spec)
+    base = family_base(spec, mesh)
     coarse_elements = third = None
     if base is not None:
         solved = {} if _solved is None else _solved
         # the reference family of twice this base reuses this mesh and its half
         solved[tuple(int(c) for c in REFINEMENT * base)] = fine
-        C = _coarse_partners(spec, rpm, fine, 2 * base, solved)
-        T = _coarse_partners(spec, rpm, fine, base, solved)
+        C = _coarse_partners(spec, rpm, fine, 2 * base, solved, complex_)
+        T = _coarse_partners(spec, rpm, fine, base, solved, complex_)
         coarse_elements, third = C.elements, T.elements
         coarse_hz, mac = C.hz, C.mac
         for j in range(n):
@@ -150,6 +204,7 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: Blade
             f_ex[j] = rad_s_to_hz(float(np.sqrt(lam_ex)))
             bound[j] = abs(C.hz[j] / f_f[j] - 1.0) / (2.0**P_BOUND - 1.0) + roundoff[j]
     est[rigid], f_ex[rigid], bound[rigid] = 0.0, 0.0, 0.0
+    bound[overdamped] = np.inf
     missing = np.flatnonzero(np.isnan(bound))
     reference = None
     if missing.size and _depth == 0:
@@ -163,12 +218,10 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: Blade
             elif is_auto(spec):
                 ref_spec = None
         if ref_spec is not None:
-            # unpolished: its ~1e-7 is far below any bound it serves
-            ref_model, _ = modal_model(ref_spec, rpm, steady_tol=COARSE_STEADY_TOL)
-            ref = solve_modes(ref_model, rpm=rpm, count=min(n + COARSE_MARGIN,
-                                                            ref_model.n_inertial),
-                              refine=False)
-            ref_acc = estimate(ref_spec, rpm, ref, ref_model, _depth=1,
+            # normal modes unpolished: their ~1e-7 is far below any bound they serve
+            ref, ref_ro = _solve_on(ref_spec, rpm, n + COARSE_MARGIN, complex_=complex_,
+                                    roundoff=True)
+            ref_acc = estimate(ref_spec, rpm, ref, None, roundoff=ref_ro, _depth=1,
                                _solved=solved if base is not None else None)
             assert ref_acc.error_bound is not None
             partner, ref_mac = match_modes(fine, ref, spec.length)
@@ -181,6 +234,9 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: Blade
                 bound[j] = abs(f_f[j] / f_r - 1.0) + ref_acc.error_bound[p]
                 if base is None:
                     mac[j] = ref_mac[j]
+    if _depth == 0 and np.any(overdamped):
+        notes.append(f"modes {', '.join(fine.modes[j].label for j in np.flatnonzero(overdamped))}"
+                     ": overdamped (damped frequency 0): no error bound")
     for j in np.flatnonzero(np.isnan(bound)):
         # no order shown on any mesh tried: the difference to the nearest finer or coarser
         # mesh, doubled (at least first-order, monotone convergence: not a proven bound)
@@ -197,13 +253,14 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult, model: Blade
                          "at least first order")
     if _depth == 0:
         heavy = [fine.modes[j].label for j in range(n)
-                 if np.isfinite(bound[j]) and bound[j] > 0 and roundoff[j] > 0.5 * bound[j]]
+                 if np.isfinite(bound[j]) and bound[j] > 0 and np.isfinite(roundoff[j])
+                 and roundoff[j] > 0.5 * bound[j]]
         if heavy:
             notes.append(f"modes {', '.join(heavy)}: the round-off of the assembled matrices "
                          "is most of the bound (stiff axial or shear terms against bending); "
                          "a finer mesh makes it larger, not smaller")
         if base is None:
-            inside = rows_inside_elements(spec, model.mesh)
+            inside = rows_inside_elements(spec, mesh)
             why = (f"{inside} rows of the section table fall inside elements"
                    if inside else "the mesh's interval counts are not all divisible by 4")
             notes.append(f"{why}: no signed error estimate on this mesh; every mode is "
@@ -233,7 +290,18 @@ def rows_inside_elements(spec: BladeSpec, mesh: Mesh) -> int:
 
 def solve_with_estimate(spec: BladeSpec, rpm: float | None, count: int, method: str = "auto"
                         ) -> tuple[ModesResult, BladeModel]:
-    """The modes of the spec's mesh with their error estimates (``result.accuracy``)."""
+    """The modes of the spec's mesh with their error estimates (``result.accuracy``); the
+    complex modes when the spec has Coriolis forces or damping."""
+    if spec.complex_modes:
+        from bladecli.cases.runner import quadratic_model
+        from bladecli.solvers.complex_modes import modes_of, solve_complex
+
+        qm, steady = quadratic_model(spec, rpm)
+        omega = rpm_to_rad_s(spec.rpm if rpm is None else float(rpm))
+        sol = solve_complex(qm, omega, count, method=method, left=True)
+        fine = dataclasses.replace(modes_of(qm, sol, omega), steady=steady)
+        acc = estimate(spec, rpm, fine, None, roundoff=complex_roundoff(qm, sol, omega))
+        return dataclasses.replace(fine, accuracy=acc), qm.model
     model, steady = modal_model(spec, rpm)
     fine = dataclasses.replace(solve_modes(model, rpm=rpm, count=count, method=method),
                                steady=steady)
@@ -422,14 +490,16 @@ def tol_deck(deck: Deck, tol: float | None, max_elements: int | None = None, *,
 
 
 def speed_estimates(deck: Deck, speeds: Sequence[float], count: int,
-                    elements: int | None = None, *, mesh_elements: int | None = None
-                    ) -> tuple[ModesResult, ...]:
+                    elements: int | None = None, *, mesh_elements: int | None = None,
+                    coriolis: bool | None = None) -> tuple[ModesResult, ...]:
     """The modes, with their error estimates, at each of ``speeds`` (a fan plot's end speeds).
 
     Args:
         deck: the deck; with ``mesh.tol`` the mesh is the automatic mesh refined to
             ``mesh_elements`` elements (the mesh `tol_deck` found), otherwise ``elements`` (or
             ``mesh.elements``).
+        coriolis: override of ``physics.coriolis`` (None: the deck's); with Coriolis forces
+            or damping the complex modes, with their bounds.
     """
     from bladecli.deck.convert import to_spec
 
@@ -440,4 +510,5 @@ def speed_estimates(deck: Deck, speeds: Sequence[float], count: int,
         spec = auto_spec(spec, k * base)
     else:
         spec = to_spec(deck, elements=elements)
+    spec = with_coriolis(spec, coriolis)
     return tuple(solve_with_estimate(spec, float(r), count)[0] for r in speeds)

@@ -195,28 +195,30 @@ def run_modes(
         elements: override of ``mesh.elements``.
         method: eigen-solver, "auto", "dense" or "sparse".
         coriolis: override of ``physics.coriolis``; None keeps the deck's.
-        estimate: add the error estimate of every mode (``result.accuracy``, from the mesh of
-            half the elements; `bladecli.cases.accuracy`).
+        estimate: add the error bound and estimate of every mode (``result.accuracy``,
+            `bladecli.cases.accuracy`), normal or complex.
         tol: refine the mesh until every mode's estimate is below it (default ``mesh.tol``);
             the result's ``accuracy.met`` says whether it was.
         max_elements: element limit of the refinement (default ``mesh.max_elements``).
 
     Raises:
-        ModelError: ``tol`` asked for complex modes (their error estimate is not implemented;
-            ``estimate`` is then ignored).
+        ModelError: ``tol`` asked for complex modes (the refinement is on normal modes).
     """
     spec = with_coriolis(to_spec(deck, elements=elements), coriolis)
     tol = deck.mesh.tol if tol is None else tol
     if tol is not None and spec.complex_modes:
         raise ModelError(
-            f"{spec.name!r}: --tol / mesh.tol refine on the error estimates of normal modes; "
-            "with Coriolis forces or damping (complex modes) there is no estimate yet: run "
-            "the normal modes with --tol and use the mesh it reports (--elements)")
-    if (tol is not None or estimate) and not spec.complex_modes:
+            f"{spec.name!r}: --tol / mesh.tol refine the mesh on the error bounds of normal "
+            "modes; with Coriolis forces or damping (complex modes) every mode has its bound "
+            "on the deck's mesh, but there is no refinement: run the normal modes with --tol "
+            "and use the mesh it reports (--elements), or mesh.refinement")
+    if estimate and tol is None:
         from bladecli.cases import accuracy
 
-        if tol is None:
-            return accuracy.solve_with_estimate(spec, rpm, count, method)[0]
+        return accuracy.solve_with_estimate(spec, rpm, count, method)[0]
+    if tol is not None and not spec.complex_modes:
+        from bladecli.cases import accuracy
+
         return accuracy.refine_to_tol(
             spec, rpm, count, tol, method=method,
             max_elements=deck.mesh.max_elements if max_elements is None else max_elements)

@@ -18,9 +18,11 @@ Hoeffding's inequality then bounds the sum with probability at least 1 - `FAILUR
     |d lambda| <= u_e sqrt(2 ln(2 / delta))
                   sqrt(sum_ij (K_ij x_i x_j)^2 + lambda^2 (M_ij x_i x_j)^2)
 
-and |d f| / f = |d lambda| / (2 lambda). On the near-rigid hinged blade of issue 22 (EA = 1e14 N)
-this bound is 3 to 6 times the measured error at 12 to 192 elements; on the gallery decks it
-sits 2 to 10 times above the scatter of the lowest modes at 400 to 900 elements.
+and |d f| / f = |d lambda| / (2 lambda). Measured: on the near-rigid hinged blade of issue 22
+(EA = 1e14 N, nodal coordinates, before its hinge coordinates) the bound was 3 to 50 times the
+error of 1L at 12 to 192 elements (2.6e-2 against 8.6e-2 at 192); on NREL 5MW (GA = 1e8 EI /
+L^2) 10 to 35 times the scatter of 1F at 400 to 1000 elements. A bound, not an estimate: it is
+what an error bar of the stored model can promise without knowing the rounding errors' signs.
 """
 
 from __future__ import annotations
@@ -67,4 +69,38 @@ def roundoff_bounds(K: sp.spmatrix, M: sp.spmatrix, X: np.ndarray, lam: np.ndarr
     out = np.zeros(lam.size)
     pos = lam > 0
     out[pos] = ENTRY_ROUNDOFF * HOEFFDING * spread[pos] / (2.0 * lam[pos])
+    return out
+
+
+def complex_roundoff_bounds(K: sp.spmatrix, M: sp.spmatrix, D: sp.spmatrix, X: np.ndarray,
+                            Y: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """(modes,) bound of the relative round-off error of every complex mode's damped frequency.
+
+    The quadratic eigenproblem (s^2 M + s D + K) x = 0, D = G + C, with left vectors scaled
+    y^H Q'(s) x = 1: to first order ds = -y^H (dK + s dD + s^2 dM) x, bounded as in
+    `roundoff_bounds` (Hoeffding over the independent entry errors) by
+    u_e sqrt(2 ln(2 / delta)) sqrt(sum |K_ij y_i* x_j|^2 + |s|^2 |D_ij ...|^2 + |s|^4 |M_ij ...|^2),
+    and |d Im s| <= |ds|. (The low-rank modal damping is not included: its entries are products
+    of mass-normalised modes, inertia-sized.)
+
+    Args:
+        K, M, D: (n, n) stiffness, mass, damping (gyroscopic plus viscous) at the speed.
+        X, Y: (n, modes) right and left eigenvectors.
+        s: (modes,) eigenvalues, 1/s.
+
+    Returns:
+        (modes,) |ds| / |Im s|; 0 for s = 0, NaN for an overdamped mode (Im s = 0).
+    """
+    def spread(A: sp.spmatrix) -> np.ndarray:
+        Ac = sp.coo_matrix(A)
+        t = Ac.data[:, None] * np.conj(Y[Ac.row]) * X[Ac.col]
+        return np.sum(np.abs(t) ** 2, axis=0)
+
+    s = np.asarray(s, dtype=complex)
+    total = np.sqrt(spread(K) + np.abs(s) ** 2 * spread(D) + np.abs(s) ** 4 * spread(M))
+    ds = ENTRY_ROUNDOFF * HOEFFDING * total
+    out = np.full(s.size, np.nan)
+    out[s == 0] = 0.0
+    moving = np.abs(s.imag) > 0
+    out[moving] = ds[moving] / np.abs(s.imag[moving])
     return out

@@ -303,3 +303,39 @@ def test_nrel5mw_bmodes_drift() -> None:
         # the h^2 error of n elements, scaled from 125, plus 1e-5 of drift allowed
         allowed = np.abs(res[125] / ref - 1.0) * (125 / n) ** 2 + 1e-5
         assert np.all(np.abs(res[n] / ref - 1.0) <= allowed), n
+
+
+def _damped_exact(c: float) -> tuple[complex, complex]:
+    """(1F, 1L) eigenvalues s of the rigid blade with 8 deg precone, Coriolis coupling and a lag
+    damper c: (I s^2 + K_b)(I s^2 + c s + K_z) + G^2 s^2 = 0, G = 2 W I sin b0."""
+    b0, wb, wz = coned_hinge_closed_form(0.0, L, M, np.deg2rad(8.0), W, KB, KZ)
+    G = 2.0 * W * I * np.sin(b0)
+    coef = np.polymul([I, 0.0, I * wb**2], [I, c, I * wz**2]) + np.array(
+        [0.0, 0.0, G**2, 0.0, 0.0])
+    roots = np.roots(coef)
+    roots_upper = roots[roots.imag > 0]
+    order = np.argsort(np.abs(roots_upper))
+    return complex(roots_upper[order[1]]), complex(roots_upper[order[0]])
+
+
+@pytest.mark.parametrize("n", (12, 24, 48))
+def test_complex_modes_error_bound_holds(n: int) -> None:
+    """Issue 22: complex modes (Coriolis forces and a lag damper of about 5% of critical) carry
+    an error bound of their damped frequency |Im s| from the mesh, its half and its quarter;
+    against the closed form of the rigid blade it holds and is not loose:
+    |t| <= bound + 3e-6 (the blade's flexibility, see `_tolerance`) and bound <= 10 |t| + 1e-5."""
+    from bladecli.cases.accuracy import solve_with_estimate
+
+    c = 0.1 * I * np.sqrt(KZ / I)
+    spec = dataclasses.replace(_spec(n, 8.0, True), root_dampers=(0.0, 0.0, 0.0, 0.0, 0.0, c))
+    result, _ = solve_with_estimate(spec, rad_s_to_rpm(W), 3)
+    acc = result.accuracy
+    assert acc is not None and acc.error_bound is not None and acc.third_elements == n // 4
+    sf, sl = _damped_exact(c)
+    for label, s in (("1F", sf), ("1L", sl)):
+        j = next(i for i, m in enumerate(result.modes) if m.label == label)
+        t = abs(result.modes[j].omega_rad_s / abs(s.imag) - 1.0)
+        assert t <= acc.error_bound[j] + 3e-6, (label, t, acc.error_bound[j])
+        assert acc.error_bound[j] <= 10 * t + 1e-5, (label, t, acc.error_bound[j])
+    lag = result.by_label("1L")
+    assert lag.damping_ratio == pytest.approx(-sl.real / abs(sl), rel=10 * _tolerance(n))
