@@ -179,7 +179,9 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult,
     notes: list[str] = []
     rigid = np.array([m.omega_squared == 0.0 and (m.eigenvalue is None or m.eigenvalue == 0)
                       for m in fine.modes], dtype=bool)
-    overdamped = (lam_f == 0.0) & ~rigid
+    # no positive frequency to be relative to: an overdamped complex mode (damped frequency
+    # 0) or an unstable normal mode (omega^2 < 0)
+    overdamped = (lam_f <= 0.0) & ~rigid
     mesh = model.mesh if model is not None else build_mesh(spec)
     base = family_base(spec, mesh)
     coarse_elements = third = None
@@ -200,6 +202,8 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult,
             if not ORDER_RANGE[0] <= order[j] <= ORDER_RANGE[1]:
                 continue
             lam_ex = lam_f[j] - (C.lam[j] - lam_f[j]) / 3.0
+            if lam_ex <= 0.0:
+                continue
             est[j] = float(np.sqrt(lam_f[j] / lam_ex) - 1.0)
             f_ex[j] = rad_s_to_hz(float(np.sqrt(lam_ex)))
             bound[j] = abs(C.hz[j] / f_f[j] - 1.0) / (2.0**P_BOUND - 1.0) + roundoff[j]
@@ -228,7 +232,8 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult,
             reference = ref.elements
             for j in missing:
                 p = partner[j]
-                if p < 0 or not np.isfinite(ref_acc.error_bound[p]):
+                if (p < 0 or not np.isfinite(ref_acc.error_bound[p])
+                        or ref.modes[p].frequency_hz <= 0.0):
                     continue
                 f_r = ref.modes[p].frequency_hz
                 bound[j] = abs(f_f[j] / f_r - 1.0) + ref_acc.error_bound[p]
@@ -236,11 +241,12 @@ def estimate(spec: BladeSpec, rpm: float | None, fine: ModesResult,
                     mac[j] = ref_mac[j]
     if _depth == 0 and np.any(overdamped):
         notes.append(f"modes {', '.join(fine.modes[j].label for j in np.flatnonzero(overdamped))}"
-                     ": overdamped (damped frequency 0): no error bound")
+                     ": no positive frequency (overdamped, or unstable with omega^2 < 0): no "
+                     "error bound")
     for j in np.flatnonzero(np.isnan(bound)):
         # no order shown on any mesh tried: the difference to the nearest finer or coarser
         # mesh, doubled (at least first-order, monotone convergence: not a proven bound)
-        if not np.isfinite(coarse_hz[j]):
+        if not np.isfinite(coarse_hz[j]) or coarse_hz[j] <= 0.0:
             bound[j] = np.inf
             if _depth == 0:
                 notes.append(f"mode {fine.modes[j].label}: not resolved (no partner of MAC >= "

@@ -544,8 +544,15 @@ def _transformed(prob: _Problem, sigma: float, k: int, tol: float,
     # a fixed start: the same deck gives the same numbers on every run
     v0 = np.random.default_rng(20240915).standard_normal(2 * n)
     try:
-        nu, Z = spla.eigs(op, k=k, which="LM", tol=tol, ncv=min(2 * n - 1, _ncv(k)), v0=v0,
-                          maxiter=maxiter)
+        try:
+            nu, Z = spla.eigs(op, k=k, which="LM", tol=tol, ncv=min(2 * n - 1, _ncv(k)),
+                              v0=v0, maxiter=maxiter)
+        except spla.ArpackNoConvergence:
+            # once more on a Krylov basis twice as large: the nodal model of NREL 5MW with
+            # Coriolis forces at 1000 elements needed it (its transformed spectrum clusters
+            # beyond the default basis of a few modes asked)
+            nu, Z = spla.eigs(op, k=k, which="LM", tol=tol,
+                              ncv=min(2 * n - 1, 2 * _ncv(k) + 20), v0=v0, maxiter=maxiter)
     except spla.ArpackNoConvergence:
         raise SolverError(
             f"ARPACK did not converge on the complex modes in {maxiter} restarts: "

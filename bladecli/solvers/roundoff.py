@@ -60,15 +60,31 @@ def roundoff_bounds(K: sp.spmatrix, M: sp.spmatrix, X: np.ndarray, lam: np.ndarr
     """
     Kc, Mc = sp.coo_matrix(K), sp.coo_matrix(M)
     X = np.asarray(X, dtype=float)
-    norm = np.einsum("i...,i...->...", X, M @ X)
-    Xn = X / np.sqrt(np.where(norm > 0, norm, 1.0))
-    tk = Kc.data[:, None] * Xn[Kc.row] * Xn[Kc.col]
-    tm = Mc.data[:, None] * Xn[Mc.row] * Xn[Mc.col]
     lam = np.asarray(lam, dtype=float)
-    spread = np.sqrt(np.sum(tk * tk, axis=0) + lam**2 * np.sum(tm * tm, axis=0))
+    with np.errstate(over="ignore", invalid="ignore"):
+        norm = np.einsum("i...,i...->...", X, M @ X)
+        Xn = X / np.sqrt(np.where(norm > 0, norm, 1.0))
+        tk = Kc.data[:, None] * Xn[Kc.row] * Xn[Kc.col]
+        tm = lam * (Mc.data[:, None] * Xn[Mc.row] * Xn[Mc.col])
+        spread = np.hypot(_norm2(tk), _norm2(tm))
     out = np.zeros(lam.size)
     pos = lam > 0
-    out[pos] = ENTRY_ROUNDOFF * HOEFFDING * spread[pos] / (2.0 * lam[pos])
+    with np.errstate(over="ignore", invalid="ignore"):
+        out[pos] = ENTRY_ROUNDOFF * HOEFFDING * spread[pos] / (2.0 * lam[pos])
+    # a deck at the floating-point limit: no finite bound
+    out[pos & ~np.isfinite(out)] = np.inf
+    return out
+
+
+def _norm2(t: np.ndarray) -> np.ndarray:
+    """Column 2-norms of t without overflow of the squares (scaled by the largest entry);
+    inf where an entry is not finite."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        a = np.abs(t)
+        big = np.max(a, axis=0, initial=0.0)
+        safe = np.where((big > 0) & np.isfinite(big), big, 1.0)
+        out = big * np.sqrt(np.sum((a / safe) ** 2, axis=0))
+    out[~np.isfinite(big)] = np.inf
     return out
 
 
@@ -91,16 +107,21 @@ def complex_roundoff_bounds(K: sp.spmatrix, M: sp.spmatrix, D: sp.spmatrix, X: n
     Returns:
         (modes,) |ds| / |Im s|; 0 for s = 0, NaN for an overdamped mode (Im s = 0).
     """
-    def spread(A: sp.spmatrix) -> np.ndarray:
+    def spread(A: sp.spmatrix, weight: np.ndarray) -> np.ndarray:
         Ac = sp.coo_matrix(A)
-        t = Ac.data[:, None] * np.conj(Y[Ac.row]) * X[Ac.col]
-        return np.sum(np.abs(t) ** 2, axis=0)
+        with np.errstate(over="ignore", invalid="ignore"):
+            t = weight * (Ac.data[:, None] * np.conj(Y[Ac.row]) * X[Ac.col])
+        return _norm2(t)
 
     s = np.asarray(s, dtype=complex)
-    total = np.sqrt(spread(K) + np.abs(s) ** 2 * spread(D) + np.abs(s) ** 4 * spread(M))
-    ds = ENTRY_ROUNDOFF * HOEFFDING * total
+    a = np.abs(s)
+    with np.errstate(over="ignore", invalid="ignore"):
+        total = np.hypot(np.hypot(spread(K, 1.0), spread(D, a)), spread(M, a * a))
+        ds = ENTRY_ROUNDOFF * HOEFFDING * total
     out = np.full(s.size, np.nan)
     out[s == 0] = 0.0
     moving = np.abs(s.imag) > 0
-    out[moving] = ds[moving] / np.abs(s.imag[moving])
+    with np.errstate(over="ignore", invalid="ignore"):
+        out[moving] = ds[moving] / np.abs(s.imag[moving])
+    out[moving & ~np.isfinite(out)] = np.inf
     return out
