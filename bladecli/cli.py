@@ -29,6 +29,7 @@ app = typer.Typer(
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
+    context_settings={"help_option_names": ["-h", "--help"]},
 )
 
 # piped output (CI logs, files) is not cut at rich's default 80 columns: the modes table with
@@ -328,8 +329,19 @@ def sensitivity(
 
 
 @app.command()
-def check(deck: DeckArg) -> None:
+def check(
+    deck: DeckArg,
+    json_out: Annotated[
+        bool,
+        typer.Option("--json", help="Print the check as a JSON document on stdout and nothing "
+                                    "else: {deck, valid, error} and, for a valid deck, the "
+                                    "blade and its mesh."),
+    ] = False,
+) -> None:
     """Validate a deck and print a summary of the blade and its mesh.
+
+    Exit 0 for a valid deck, 2 for an invalid one (the error names the file, the field and what
+    is allowed), 1 when a valid deck's model cannot be built.
 
     Example: blade check decks/paper-table1.yaml
     """
@@ -340,10 +352,27 @@ def check(deck: DeckArg) -> None:
         d = load_deck(deck)
         summary = summarize(d)
     except BladeError as exc:
+        if json_out:
+            sys.stdout.write(json.dumps({"deck": str(deck), "valid": False,
+                                         "error": str(exc)}, indent=2) + "\n")
         raise _fail(exc) from None
     root = d.rotor.root if isinstance(d.rotor.root, str) else "per-DOF"
     free = [n for n, f in zip(("ux", "uy", "uz", "rx", "ry", "rz"), d.rotor.root_fixed(),
                               strict=True) if not f]
+    if json_out:
+        sys.stdout.write(json.dumps({
+            "deck": str(deck), "valid": True, "error": None, "name": d.name,
+            "rotor": {"radius_m": d.rotor.radius, "root_radius_m": d.rotor.root_radius,
+                      "rpm": d.rotor.rpm, "root": root, "free_root_dofs": free,
+                      "precone_deg": d.rotor.precone,
+                      "precone_origin": d.rotor.precone_origin},
+            "sections": len(d.sections), "point_masses": len(d.masses),
+            "mass_kg": summary.mass_kg,
+            "mesh": {"auto": d.mesh.auto, "elements": summary.elements,
+                     "nodes": summary.nodes, "free_dofs": summary.free_dofs},
+            "steady_state": summary.steady_state,
+        }, indent=2) + "\n")
+        return
     _out.print(f"[bold]{d.name}[/bold]: deck {deck} is valid")
     _out.print(
         f"  rotor: radius {d.rotor.radius} m, root radius {d.rotor.root_radius} m, "

@@ -89,8 +89,12 @@ def collect_decks(inputs: Sequence[Path]) -> list[Path]:
     dropped. A file is kept whatever its name (reading it reports a bad one).
 
     Raises:
-        UsageError: nothing at all to run.
+        UsageError: a name that is neither a file nor a folder, or nothing at all to run.
     """
+    missing = [str(p) for p in inputs if not p.exists()]
+    if missing:
+        raise UsageError(f"no such file or folder: {', '.join(missing)} (blade batch takes "
+                         "deck files, .yaml, .yml or .toml, and folders that contain some)")
     found: list[Path] = []
     for item in inputs:
         if item.is_dir():

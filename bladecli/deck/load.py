@@ -246,6 +246,9 @@ def deck_sha256(path: str | os.PathLike[str]) -> str:
 def _read_text(path: Path) -> str:
     """The deck's text after checking the extension, the file, its encoding and characters."""
     suffix = path.suffix.lower()
+    if path.is_dir():
+        raise DeckError(f"Cannot read deck `{path}`: it is a folder; a deck is a .yaml, .yml or "
+                        ".toml file (`blade batch` runs the decks of a folder).")
     if suffix not in SUFFIXES:
         raise DeckError(
             f"Cannot read deck `{path}`: unknown extension `{path.suffix or '(none)'}`; a deck "

@@ -59,7 +59,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.linalg import lapack
 
-from bladecli.errors import SolverError
+from bladecli.errors import SelectionError, SolverError
 from bladecli.model.assembly import Pattern
 from bladecli.model.quadratic import QuadraticModel
 from bladecli.results import KINDS, Mode, ModesResult
@@ -753,9 +753,10 @@ def solve_complex(
     model = qm.model
     n_mass = _n_inertial(model.M)
     if count > n_mass:
-        raise SolverError(
+        # more modes than the model has: a usage error (exit 2), not a solver failure
+        raise SelectionError(
             f"{count} modes asked but the model has only {n_mass} DOFs with inertia; "
-            "use fewer modes or more elements"
+            "use fewer modes (--count) or more elements"
         )
     pad = min(count + max(int(pad), 0), n_mass)
     dense = method == "dense" or (method == "auto" and model.n_dof <= DENSE_MAX_DOF)

@@ -35,7 +35,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.linalg import lapack
 
-from bladecli.errors import SolverError, UsageError
+from bladecli.errors import SelectionError, SolverError, UsageError
 from bladecli.limits import (
     BYTES_PER_MODE_VALUE,
     DENSE_BYTES_PER_DOF2,
@@ -734,9 +734,10 @@ def solve(
     M = model.M
     n_mass = model.n_inertial
     if count > n_mass:
-        raise SolverError(
+        # more modes than the model has: a usage error (exit 2), not a solver failure
+        raise SelectionError(
             f"{count} modes asked but the model has only {n_mass} DOFs with inertia; "
-            "use fewer modes or more elements"
+            "use fewer modes (--count) or more elements"
         )
     sigma = _shift_of(pattern.diagonal(kvals), pattern.diagonal(pattern.m), omega_rad_s)
     pad = min(count + 6, n_mass)

@@ -31,7 +31,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from bladecli.errors import SolverError, UsageError
+from bladecli.errors import SelectionError, SolverError, UsageError
 from bladecli.limits import MAX_NREV
 from bladecli.model.assembly import BladeModel
 from bladecli.results import (
@@ -191,9 +191,10 @@ def fan_plot(
     nominal = float(model.spec.rpm if nominal_rpm is None else nominal_rpm)
     n_mass = model.n_inertial
     if count > n_mass:
-        raise SolverError(
+        # more modes than the model has: a usage error (exit 2), not a solver failure
+        raise SelectionError(
             f"{count} modes asked but the model has only {n_mass} DOFs with inertia; "
-            "use fewer modes or more elements"
+            "use fewer modes (--count) or more elements"
         )
     k = min(count + (count if window is None else max(window, 0)), n_mass)
     counter = _Counter(progress)
