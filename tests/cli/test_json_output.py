@@ -20,10 +20,11 @@ ROOT = Path(__file__).resolve().parents[2]
 runner = CliRunner()
 
 WITH_JSON = [["modes"], ["sensitivity"], ["fanplot"], ["tailor"], ["run"], ["batch"],
-             ["sweep"], ["verify"], ["export", "elastodyn"]]
-"""Commands that write a JSON document."""
-WITHOUT_JSON = [["check"], ["schema"], ["import", "bmodes"], ["import", "windio"]]
-"""Commands that write none (import writes a YAML deck; schema always prints JSON)."""
+             ["sweep"], ["verify"], ["export", "elastodyn"], ["check"]]
+"""Commands with --json: those that write a JSON document, and check (issue 23: its summary
+as a document on stdout, no file)."""
+WITHOUT_JSON = [["schema"], ["import", "bmodes"], ["import", "windio"]]
+"""Commands without (import writes a YAML deck; schema always prints JSON)."""
 
 
 def _printed(res: Result, path: Path) -> dict:
