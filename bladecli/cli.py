@@ -501,8 +501,10 @@ def fanplot(
             continue
         worst = acc.worst()
         bounds = [] if acc.error_bound is None else [float(b) for b in acc.error_bound]
-        finite = [(b, j) for j, b in enumerate(bounds) if math.isfinite(b)]
-        label = r.modes[max(finite)[1]].label if finite else "—"
+        # the mode of the largest bound (a mode without one, an infinite bound, first)
+        ranked = [(not math.isfinite(b), b if math.isfinite(b) else 0.0, j)
+                  for j, b in enumerate(bounds)]
+        label = r.modes[max(ranked)[2]].label if ranked else "—"
         _out.print(f"error bounds at {r.rpm:g} RPM ({r.elements} elements): largest "
                    f"{worst:.2g} ({label}; relative; every mode's bound and signed estimate "
                    "in fanplot.json)", markup=False)
