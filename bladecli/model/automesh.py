@@ -47,8 +47,14 @@ def _aligned(spec: BladeSpec) -> BladeSpec:
 def base_counts(spec: BladeSpec, base_elements: int = BASE_ELEMENTS) -> np.ndarray:
     """(intervals,) element count of every interval between the row-aligned break points in the
     base mesh: ceil(length / h_max), at least 1, h_max = 1 / ``base_elements`` of the span."""
-    lengths = np.diff(breakpoints(_aligned(spec)))
-    return np.maximum(1, np.ceil(lengths * base_elements - 1e-9)).astype(int)
+    # a reference axis beyond the floating-point range (sweep = 1e300) is reported when the
+    # blade is built (`bladecli.model.nonlinear.NonlinearBlade.of`): one element per interval
+    # here, without numpy warnings
+    with np.errstate(over="ignore", invalid="ignore"):
+        lengths = np.diff(breakpoints(_aligned(spec)))
+        scaled = np.ceil(lengths * base_elements - 1e-9)
+    scaled = np.where(np.isfinite(scaled), scaled, 1.0)
+    return np.maximum(1, scaled).astype(int)
 
 
 def auto_spec(spec: BladeSpec, base: np.ndarray | None = None) -> BladeSpec:

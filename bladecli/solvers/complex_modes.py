@@ -710,13 +710,18 @@ def _refine(prob: _Problem, s0: complex, x0: np.ndarray, left: bool, iterations:
     if left:
         # inverse iteration with the transposed LU: Q(s0) is within the ARPACK tolerance of
         # singular, so each step multiplies the error by |s - s0| / |s' - s0|
-        w_ = np.conj(x)
-        for _ in range(3):
-            w_ = lu.solve(w_, trans=True)
-            w_ = w_ / np.linalg.norm(w_)
-        y = np.conj(w_)
-        d = np.vdot(y, prob.derivative(s, x))
-        y = y / np.conj(d) if d != 0.0 else y
+        # (a deck at the floating-point limit, a damper of 1e300, leaves no finite left vector:
+        # None, and the mode has no round-off bound)
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            w_ = np.conj(x)
+            for _ in range(3):
+                w_ = lu.solve(w_, trans=True)
+                w_ = w_ / np.linalg.norm(w_)
+            y = np.conj(w_)
+            d = np.vdot(y, prob.derivative(s, x))
+            y = y / np.conj(d) if d != 0.0 else y
+        if not np.all(np.isfinite(y)):
+            y = None
     return s, x, y
 
 
@@ -818,13 +823,18 @@ def solve_complex(
                 continue
             sj, xj, yj = _refine(prob, complex(s[j]), X[:, j], left, 4 if refine else 0)
             s[j], X[:, j] = sj, xj
-            if Y is not None and yj is not None:
-                Y[:, j] = yj
+            if Y is not None:
+                # no finite left vector: NaN (no round-off bound), never a zero that reads as one
+                Y[:, j] = yj if yj is not None else np.nan
     M = model.M
-    norms = np.sqrt(np.abs(np.real(np.sum(np.conj(X) * (M @ X), axis=0))))
-    X = X / np.where(norms > 0, norms, 1.0)
+    # (a shape at the floating-point limit, a damper of 1e300 on a coarse mesh of the error
+    # estimate, normalises to 0 or NaN without warnings; it then has no partner)
+    with np.errstate(over="ignore", invalid="ignore"):
+        norms = np.sqrt(np.abs(np.real(np.sum(np.conj(X) * (M @ X), axis=0))))
+        X = X / np.where(norms > 0, norms, 1.0)
     if Y is not None:
-        Y = Y * np.where(norms > 0, norms, 1.0)  # keeps y^H Q'(s) x = 1
+        with np.errstate(over="ignore", invalid="ignore"):
+            Y = Y * np.where(norms > 0, norms, 1.0)  # keeps y^H Q'(s) x = 1
     return ComplexEigenSolution(s=s, vectors=X, left=Y, solver="dense" if prob.dense else "sparse",
                                 filtered=filtered)
 

@@ -200,9 +200,14 @@ def _mac_matrix(fine: ModesResult, coarse: ModesResult, length: float) -> np.nda
     A = ((S[:, j + 1] - S[:, j]) * t + S[:, j]) * scale
     A = A.reshape(len(fine.modes), -1)
     B = np.stack([(m.shape * scale).ravel() for m in coarse.modes])
-    num = (A @ B.T) ** 2
-    den = np.outer(np.sum(A * A, axis=1), np.sum(B * B, axis=1))
-    return np.divide(num, den, out=np.zeros_like(num), where=den > 0)
+    # a shape beyond the floating-point range (a deck at its limits: a damper of 1e300) has no
+    # partner: MAC 0, without numpy warnings
+    with np.errstate(over="ignore", invalid="ignore"):
+        num = (A @ B.T) ** 2
+        den = np.outer(np.sum(A * A, axis=1), np.sum(B * B, axis=1))
+        mac = np.divide(num, den, out=np.zeros_like(num), where=den > 0)
+    mac[~np.isfinite(mac)] = 0.0
+    return mac
 
 
 def match_modes(fine: ModesResult, coarse: ModesResult, length: float
