@@ -843,13 +843,17 @@ def _rigid_left(prob: _Problem, x: np.ndarray) -> np.ndarray:
     """Left vector of a zero eigenvalue: K^T y = 0 by inverse iteration (scaled y^H B x = 1
     when that product is not zero)."""
     lu = prob.factor(_tiny_shift(prob))
-    w = x.copy()
-    for _ in range(3):
-        w = lu.solve(w, trans=True)
-        w = w / np.linalg.norm(w)
-    y = np.conj(w)
-    d = np.vdot(y, prob.derivative(0.0, x))
-    return y / np.conj(d) if abs(d) > 1e-300 else y
+    # (shapes at the floating-point limit, a mass of 1e-300 mass-normalised, overflow here:
+    # NaN, and the mode has no round-off bound, without numpy warnings)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        w = x.copy()
+        for _ in range(3):
+            w = lu.solve(w, trans=True)
+            w = w / np.linalg.norm(w)
+        y = np.conj(w)
+        d = np.vdot(y, prob.derivative(0.0, x))
+        out = y / np.conj(d) if abs(d) > 1e-300 else y
+    return out if np.all(np.isfinite(out)) else np.full_like(out, np.nan)
 
 
 def _tiny_shift(prob: _Problem) -> float:
