@@ -547,12 +547,16 @@ def _transformed(prob: _Problem, sigma: float, k: int, tol: float,
         try:
             nu, Z = spla.eigs(op, k=k, which="LM", tol=tol, ncv=min(2 * n - 1, _ncv(k)),
                               v0=v0, maxiter=maxiter)
-        except spla.ArpackNoConvergence:
-            # once more on a Krylov basis twice as large: the nodal model of NREL 5MW with
-            # Coriolis forces at 1000 elements needed it (its transformed spectrum clusters
-            # beyond the default basis of a few modes asked)
+        except spla.ArpackNoConvergence as first:
+            # once more on a Krylov basis twice as large, when the first basis had converged
+            # some of the pairs (the nodal model of NREL 5MW with Coriolis forces at 1000
+            # elements: its transformed spectrum clusters beyond the default basis of a few
+            # modes asked); none converged: a deck beyond double precision, fail at once
+            if len(first.eigenvalues) == 0 or n < RETRY_MIN_DOF:
+                raise
             nu, Z = spla.eigs(op, k=k, which="LM", tol=tol,
-                              ncv=min(2 * n - 1, 2 * _ncv(k) + 20), v0=v0, maxiter=maxiter)
+                              ncv=min(2 * n - 1, 2 * _ncv(k) + 20), v0=v0,
+                              maxiter=max(1, maxiter // RETRY_DIVISOR))
     except spla.ArpackNoConvergence:
         raise SolverError(
             f"ARPACK did not converge on the complex modes in {maxiter} restarts: "
@@ -566,6 +570,18 @@ def _transformed(prob: _Problem, sigma: float, k: int, tol: float,
         TZ = TZ[:, :k] + 1j * TZ[:, k:]
         nu = np.sum(np.conj(Z) * TZ, axis=0) / np.sum(np.abs(Z) ** 2, axis=0)
     return nu, Z[:n]
+
+
+RETRY_MIN_DOF = 2000
+"""Models below this many free DOFs (about 170 elements) fail at once, as before: the retry is
+for fine meshes, whose transformed spectrum clusters beyond the default basis; on a small
+model a failure is a deck beyond double precision (the fuzz tests' Jx = 9.2e18 on 40
+elements, which the retry made iterate for 25 s)."""
+
+RETRY_DIVISOR = 6
+"""The retry on the larger Krylov basis gets 1/6 of the restarts: NREL 5MW with Coriolis forces
+at 1000 elements converged within them; a deck beyond double precision (Jx = 9.2e18) fails in
+seconds instead of iterating for half a minute."""
 
 
 def _ncv(k: int) -> int:
