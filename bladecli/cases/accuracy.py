@@ -322,7 +322,10 @@ def _order(lam: Sequence[float], n: Sequence[int]) -> float:
     took 0.25 s of a `--tol` run's start.)"""
     (l1, l2, l3), (n1, n2, n3) = lam, n
     d12, d23 = l1 - l2, l2 - l3
-    if d12 == 0.0 or d23 == 0.0 or d12 * d23 < 0.0:
+    # signs compared, not multiplied: eigenvalues near the floating-point limit (EIy = 1e300)
+    # overflowed the product
+    if (not (math.isfinite(d12) and math.isfinite(d23)) or d12 == 0.0 or d23 == 0.0
+            or (d12 > 0.0) != (d23 > 0.0)):
         return math.nan
     target = d12 / d23
 
