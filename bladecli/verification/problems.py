@@ -300,6 +300,19 @@ def coned_hinge_closed_form(e: float, L: float, m: float, bp: float, omega: floa
     return float(b0), float(wb), float(wz)
 
 
+def coriolis_hinge_roots(I: float, wb: float, wz: float, b0: float, omega: float, c: float
+                         ) -> tuple[complex, complex]:
+    """(1L, 1F) eigenvalues s of the coned rigid blade with Coriolis coupling and a lag damper c
+    (flap hinge inboard of lag): the upper-half-plane roots, by |s|, of
+    ``(I s^2 + I wb^2)(I s^2 + c s + I wz^2) + G^2 s^2 = 0``, G = 2 W I sin b0."""
+    coef = np.polymul([I, 0.0, I * wb**2], [I, c, I * wz**2]) + np.array(
+        [0.0, 0.0, (2 * omega * I * np.sin(b0)) ** 2, 0.0, 0.0])
+    roots = np.roots(coef)
+    roots = roots[roots.imag > 0]
+    roots = roots[np.argsort(np.abs(roots))]
+    return complex(roots[0]), complex(roots[1])
+
+
 def run_coned_hinges() -> Outcome:
     """Rigid blade on hinge springs with 8 deg of precone: coning and both frequencies."""
     from bladecli.model.nonlinear import NonlinearBlade
@@ -365,11 +378,7 @@ def run_coriolis_hinges() -> Outcome:
         r = complex_modes(steady_quadratic(blade, state.q, modal_model(blade, state)),
                           rpm=rad_s_to_rpm(W), count=3)
         b0, wb, wz = coned_hinge_closed_form(e, L, m, bp, W, kb, kz)
-        coef = np.polymul([I, 0.0, I * wb**2], [I, c, I * wz**2]) + np.array(
-            [0.0, 0.0, (2 * W * I * np.sin(b0)) ** 2, 0.0, 0.0])
-        roots = np.roots(coef)
-        roots = roots[roots.imag > 0]
-        roots = roots[np.argsort(np.abs(roots))]
+        roots = coriolis_hinge_roots(I, wb, wz, b0, W, c)
         tag = f"lag damper {100 * zeta:g}% of critical"
         for label, root in (("1L", roots[0]), ("1F", roots[1])):
             s = r.by_label(label).eigenvalue
@@ -445,11 +454,7 @@ def run_hub_arm_hinges() -> Outcome:
         blade, state, model = solved("root", damper, True)
         res = complex_modes(steady_quadratic(blade, state.q, model), rpm=rad_s_to_rpm(W),
                             count=3)
-        coef = np.polymul([I, 0.0, I * wb**2], [I, damper, I * wz**2]) + np.array(
-            [0.0, 0.0, (2 * W * I * np.sin(b0)) ** 2, 0.0, 0.0])
-        roots = np.roots(coef)
-        roots = roots[roots.imag > 0]
-        roots = roots[np.argsort(np.abs(roots))]
+        roots = coriolis_hinge_roots(I, wb, wz, b0, W, damper)
         ctag = f"Coriolis, lag damper {'10%' if damper else '0'}"
         for label, root in (("1L", roots[0]), ("1F", roots[1])):
             s_ = res.by_label(label).eigenvalue

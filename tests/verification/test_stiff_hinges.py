@@ -43,7 +43,7 @@ from bladecli.solvers.complex_modes import complex_modes
 from bladecli.solvers.eigen import modes
 from bladecli.solvers.steady import SteadyState, modal_model, solve_steady
 from bladecli.units import rad_s_to_rpm
-from bladecli.verification.problems import coned_hinge_closed_form
+from bladecli.verification.problems import coned_hinge_closed_form, coriolis_hinge_roots
 
 M, L, W = 10.0, 10.0, 10.0
 I = M * L**3 / 3.0
@@ -307,15 +307,10 @@ def test_nrel5mw_bmodes_drift() -> None:
 
 def _damped_exact(c: float) -> tuple[complex, complex]:
     """(1F, 1L) eigenvalues s of the rigid blade with 8 deg precone, Coriolis coupling and a lag
-    damper c: (I s^2 + K_b)(I s^2 + c s + K_z) + G^2 s^2 = 0, G = 2 W I sin b0."""
+    damper c (`coriolis_hinge_roots`)."""
     b0, wb, wz = coned_hinge_closed_form(0.0, L, M, np.deg2rad(8.0), W, KB, KZ)
-    G = 2.0 * W * I * np.sin(b0)
-    coef = np.polymul([I, 0.0, I * wb**2], [I, c, I * wz**2]) + np.array(
-        [0.0, 0.0, G**2, 0.0, 0.0])
-    roots = np.roots(coef)
-    roots_upper = roots[roots.imag > 0]
-    order = np.argsort(np.abs(roots_upper))
-    return complex(roots_upper[order[1]]), complex(roots_upper[order[0]])
+    lag, flap = coriolis_hinge_roots(I, wb, wz, b0, W, c)
+    return flap, lag
 
 
 @pytest.mark.parametrize("n", (12, 24, 48))
