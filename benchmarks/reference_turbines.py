@@ -73,9 +73,10 @@ def _radial(deck: Deck) -> Deck:
     return deck.model_copy(update={"rotor": deck.rotor.model_copy(update={"precone": 0.0})})
 
 
-def bladecli_frequencies(deck: Deck, elements: int) -> tuple[np.ndarray, list[str]]:
+def bladecli_frequencies(deck: Deck, elements: int | None) -> tuple[np.ndarray, list[str], int]:
+    """Frequencies, labels and element count; ``elements`` None: the deck's mesh (auto)."""
     result = run_modes(deck, count=COUNT, elements=elements)
-    return result.frequencies_hz, [m.label for m in result.modes]
+    return result.frequencies_hz, [m.label for m in result.modes], result.elements
 
 
 def pybmodes_model(kind: str, path: Path, rpm: float, nodes: int | None):
@@ -83,10 +84,16 @@ def pybmodes_model(kind: str, path: Path, rpm: float, nodes: int | None):
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        if kind == "bmi":
-            return RotatingBlade(path, n_nodes=nodes)
-        if kind == "elastodyn":
-            return RotatingBlade.from_elastodyn(path, elastodyn_compatible=False, n_nodes=nodes)
+        if kind in ("bmi", "elastodyn"):
+            blade = (RotatingBlade(path, n_nodes=nodes) if kind == "bmi" else
+                     RotatingBlade.from_elastodyn(path, elastodyn_compatible=False,
+                                                  n_nodes=nodes))
+            # the file's speed is a simulation's initial one (BModes rot_rpm, ElastoDyn
+            # RotSpeed: 5 rpm for the IEA-3.4 and IEA-10, 3 for the IEA-22); the deck runs at
+            # rated (docs/reference-turbines.md), so pyBModes is set to the deck's speed
+            # (its parsed BMI's rot_rpm: pyBModes 1.19.1 has no public setter)
+            blade._bmi.rot_rpm = float(rpm)
+            return blade
         blade = RotatingBlade.from_windio(
             path, rot_rpm=rpm, elastic="file", n_span=nodes if nodes else 30
         )
@@ -113,9 +120,9 @@ def fmt(values: np.ndarray, digits: int = 4) -> list[str]:
 def table_frequencies() -> None:
     for name, (kind, source) in PYB_SOURCE.items():
         deck = load_deck(GALLERY / f"{name}.yaml")
-        n0 = deck.mesh.elements
-        coned = {n: bladecli_frequencies(deck, n) for n in (n0, *MESHES)}
-        radial = {n: bladecli_frequencies(_radial(deck), n) for n in (n0, *MESHES)}
+        coned = {n: bladecli_frequencies(deck, n) for n in (None, *MESHES)}
+        radial = {n: bladecli_frequencies(_radial(deck), n) for n in (None, *MESHES)}
+        mesh_name = f"{coned[None][2]} el. ({(deck.mesh.elements and 'deck') or 'auto mesh'})"
         labels = coned[320][1]
         f320 = coned[320][0]
         r320 = radial[320][0]
@@ -136,12 +143,12 @@ def table_frequencies() -> None:
         )
         head = ["", *labels]
         rows = [
-            [f"bladecli {n0} el. (deck), coned", *fmt(coned[n0][0])],
+            [f"bladecli {mesh_name}, coned", *fmt(coned[None][0])],
             ["bladecli 320 el., coned", *fmt(f320)],
             ["  change 160 -> 320 el.", *(f"{e:.1e}" for e in est)],
             ["  observed order 80/160/320", *(f"{p:.1f}" for p in order)],
-            ["  deck mesh vs 320 el.", *(f"{v:+.3%}" for v in coned[n0][0] / f320 - 1)],
-            [f"bladecli {n0} el., radial", *fmt(radial[n0][0])],
+            ["  deck mesh vs 320 el.", *(f"{v:+.3%}" for v in coned[None][0] / f320 - 1)],
+            [f"bladecli {mesh_name}, radial", *fmt(radial[None][0])],
             ["bladecli 320 el., radial", *fmt(r320)],
             ["  coning: coned / radial - 1", *(f"{v:+.3%}" for v in f320 / r320 - 1)],
             [f"pyBModes {ship} el. (shipped)", *fmt(p_ship)],

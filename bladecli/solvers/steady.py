@@ -79,8 +79,9 @@ stiff in extension (IEA-10 MW, EA = 1.2e17 N) a state change of 1e-8 of itself i
 strain error EA times larger than the tension's share, and 1F moved by 2.2e-5 (the fan plot
 0.4094391 Hz at 5 rpm against `blade modes` 0.4094479; issue 22)."""
 REUSE_RTOL = 1e-9
-"""An exact tangent taken at a state within this fraction of the solution is the tangent of the
-solution (for the modes): its error is of the order of the difference, 1e-9 relative."""
+"""An exact tangent taken at a state within this fraction of the solution, and whose section
+loads are within this fraction of the solution's, is the tangent of the solution (for the
+modes): its error is of the order of the difference, 1e-9 relative (`_loads_change`)."""
 STEP_ATOL = 1e-3
 """Reference size of a nearly zero state for `STEP_RTOL`: this times the blade length, or rad."""
 MAX_ITERATIONS = 30
@@ -183,6 +184,24 @@ def _change(step: np.ndarray, q: np.ndarray, rot: np.ndarray, length: float) -> 
                dt.max(initial=0.0) / max(t.max(initial=0.0), STEP_ATOL))
 
 
+def _loads_change(blade: NonlinearBlade, q: np.ndarray, other: np.ndarray) -> float:
+    """Change of the section loads D [eps; kappa] between two states, relative to the
+    solution's: the largest of the forces' change over the largest force and the moments'
+    over the largest moment.
+
+    The tangent depends on the state through the geometry and through these loads (its
+    geometric stiffness). A state change that is small for the geometry is not small for the
+    loads on a blade stiff in extension or shear: on the IEA-10 MW blade (EA = 1.2e17 N) the
+    last Newton step of 7e-13 m, 1e-14 of the state, changes the tension by EA times its
+    strain, 1e5 N of the 1.2e6 N at the root, and the tangent of the iterate before it put 1F
+    0.43% too high (issue 22)."""
+    a, b = blade.section_loads(q), blade.section_loads(other)
+    d = np.abs(a - b)
+    a = np.abs(a)
+    return max(d[..., :3].max(initial=0.0) / max(a[..., :3].max(initial=0.0), np.finfo(float).tiny),
+               d[..., 3:].max(initial=0.0) / max(a[..., 3:].max(initial=0.0), np.finfo(float).tiny))
+
+
 def _factorise(blade: NonlinearBlade, J: sp.csr_matrix) -> _LU | spla.SuperLU | None:
     """LU of the free part of a tangent (`NonlinearBlade.jacobian`), None when singular.
 
@@ -246,9 +265,10 @@ def _newton(blade: NonlinearBlade, q: np.ndarray, omega2: float,
         if not np.isfinite(res):
             raise _NoConvergenceError(res / scale, it, "the residual is not finite")
         if res <= rtol * scale or settled:
-            # an exact tangent taken within `REUSE_RTOL` of the solution is its tangent to
-            # that accuracy
-            near = fresh is not None and _change(q - fresh_q, q, rot, length) <= reuse_rtol
+            # an exact tangent taken within `REUSE_RTOL` of the solution, in the state and in
+            # the section loads, is its tangent to that accuracy
+            near = (fresh is not None and _change(q - fresh_q, q, rot, length) <= reuse_rtol
+                    and _loads_change(blade, q, fresh_q) <= reuse_rtol)
             J = fresh if near else blade.jacobian(q, omega2, load_factor=lf)
             return q, it, res / scale, J, last_step, res > rtol * scale
         if it == MAX_ITERATIONS:

@@ -32,6 +32,7 @@ round-off unit per node block (`_roundoff`). Measured numbers are printed (pytes
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -784,3 +785,70 @@ def test_at_rest_the_state_is_the_undeformed_blade_from_any_start() -> None:
         assert rest.omega_rad_s == 0.0 and rest.steps == 1 and rest.iterations <= 1
         bound = STEP_RTOL * STEP_ATOL * max(blade.spec.length, 1.0)
         assert np.abs(rest.q).max() <= bound, np.abs(rest.q).max()
+
+
+# 7. The tangent the modes are linearised with is the converged state's ----------------------
+
+IEA10 = Path(__file__).resolve().parents[2] / "decks" / "reference" / "iea10.yaml"
+
+
+def _iea10_spec(elements: int, axial_factor: float = 1.0) -> BladeSpec:
+    """The shipped IEA-10 MW deck (coned -4 deg, EA = 1.2e17 N at the root: 1e6 EI, the BModes
+    convention for a rigid axis) at a mesh, EA, GAy and GAz times ``axial_factor``."""
+    from bladecli.deck import load_deck
+    from bladecli.deck.convert import to_spec
+
+    deck = load_deck(IEA10)
+    if axial_factor != 1.0:
+        data = deck.model_dump(exclude_unset=True)
+        for row in data["sections"]:
+            for key in ("EA", "GAy", "GAz"):
+                row[key] *= axial_factor
+        deck = type(deck).model_validate(data)
+    return to_spec(deck, elements=elements)
+
+
+def _coned_modes(spec: BladeSpec, fresh: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """1F..3F about the steady state and their round-off bounds (`_roundoff` of
+    `bladecli.cases.accuracy`); ``fresh``: with the tangent assembled afresh at the state."""
+    from bladecli.cases.accuracy import _roundoff
+    from bladecli.model.nonlinear import linearize
+    from bladecli.units import rpm_to_rad_s
+
+    blade = NonlinearBlade.of(spec)
+    w = rpm_to_rad_s(spec.rpm)
+    state = solve_steady(blade, w)
+    model = linearize(blade, state.q, w**2) if fresh else modal_model(blade, state)
+    result = modes(model, count=3, rpm=spec.rpm)
+    return result.frequencies_hz, _roundoff(model, result)
+
+
+@pytest.mark.parametrize("elements", [116, 160])
+def test_stiff_blade_is_linearised_with_the_tangent_of_the_converged_state(elements: int
+                                                                           ) -> None:
+    """Issue 22: on a blade stiff in extension the last Newton step (7e-13 m, 1e-14 of the
+    state) changes the tension by EA times its strain, 1e5 of the root's 1.2e6 N; the tangent
+    of the iterate before it put 1F of the shipped IEA-10 deck 0.43% high (0.44528 Hz against
+    0.44340 at 116 and 160 elements, exit 0, bound 2.3e-4) at the meshes where Newton
+    returned it. Two references:
+
+    * the tangent assembled afresh at the returned state: the same model up to the reuse
+      tolerance 1e-9 of the section loads, so the frequencies agree to ~1e-9 (1e-8 asserted);
+    * the limit EA -> infinity of the same deck with EA, GAy, GAz scaled by 1e-2 and 1e-3,
+      f(EA) = f_inf - c/EA + O(1/EA^2) (the axial and shear flexibility enter the bending
+      frequencies at first order): f_inf = f_3 + (f_2 - f_3) 10/9, its error the second-order
+      term, about the product of the two shares (7e-5 x 7e-4 of 1L). The full deck (factor
+      1) lies 1e-3 of (f_3 - f_inf) from it; asserted within 2% of |f_3 - f_inf| (2.4e-5 to
+      8e-5 of the frequency) plus the round-off bound of the stiff model's frequencies (the
+      stale tangent's error was 4.3e-3).
+    """
+    spec = _iea10_spec(elements)
+    f, roundoff = _coned_modes(spec)
+    np.testing.assert_allclose(f, _coned_modes(spec, fresh=True)[0], rtol=1e-8, atol=0.0)
+    f2 = _coned_modes(_iea10_spec(elements, 1e-2))[0]
+    f3 = _coned_modes(_iea10_spec(elements, 1e-3))[0]
+    f_inf = f3 + (f2 - f3) * 10.0 / 9.0
+    share = np.abs(f3 - f_inf) / f_inf
+    print(f"\n{elements} el.: 1F..3F {f} Hz; EA -> inf {f_inf}; 1/EA share of x1e-3 {share}; "
+          f"full / limit - 1 {f / f_inf - 1}; round-off {roundoff}")
+    assert np.all(np.abs(f / f_inf - 1) <= 0.02 * share + roundoff)
