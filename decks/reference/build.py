@@ -160,8 +160,9 @@ GALLERY: tuple[GalleryDeck, ...] = (
             "(Gaertner et al. 2020, NREL/TP-5000-75698).",
             f"Source: {WINDIO}, windIO/examples/turbine/IEA-15-240-RWT.yaml (windIO 2.0 layout: "
             "6x6 stiffness and inertia, prebend, 4 deg cone), copied in "
-            "tests/data/windio/reference/. Rotor speed 7.55 rpm: the RotSpeed of the turbine's "
-            "ElastoDyn deck (windIO gives no blade speed).",
+            "tests/data/windio/reference/. Imported at 7.55 rpm, the RotSpeed of the turbine's "
+            "ElastoDyn deck; the deck runs at the rated speed of the file's control block "
+            "(Operation below).",
             "Licence: Apache License 2.0 (tests/data/windio/reference/LICENSE, README.md).",
         ),
     ),

@@ -4,8 +4,8 @@
 # Source: windIO 2.1.1 (PyPI windIO==2.1.1, wheel sha256 333820957a0b3865...,
 #   https://github.com/IEAWindSystems/windIO), windIO/examples/turbine/IEA-15-240-RWT.yaml (windIO
 #   2.0 layout: 6x6 stiffness and inertia, prebend, 4 deg cone), copied in
-#   tests/data/windio/reference/. Rotor speed 7.55 rpm: the RotSpeed of the turbine's ElastoDyn
-#   deck (windIO gives no blade speed).
+#   tests/data/windio/reference/. Imported at 7.55 rpm, the RotSpeed of the turbine's ElastoDyn
+#   deck; the deck runs at the rated speed of the file's control block (Operation below).
 # Licence: Apache License 2.0 (tests/data/windio/reference/LICENSE, README.md).
 # Operation: rated rotor speed 7.56 rpm (rotor.rpm), operating range 5-7.56 rpm (rotor.rpm_range,
 #   cut-in to rated), 3 blades; sources: Gaertner et al. 2020, NREL/TP-5000-75698; the imported
