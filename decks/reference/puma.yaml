@@ -21,10 +21,15 @@
 #   it has no arm, as on the link). Lag damper: linear, 7000 N m s/rad on the lag hinge
 #   (puma_blade.m, `linear viscous, 7000`, MBDyn's linear lag damper). No file gives hinge
 #   springs: none. Pitch fixed at the blade root (rigid pitch link, as MBDyn's model; its
-#   pitch-link length is marked FIXME), so the pitch bearing at 0.432 m is not in the deck (with a
-#   pitch link it would sit inside the elastic blade, which rotor.hub does not model). MBDyn
-#   models the blade from the lag hinge to the pitch bearing as rigid; the deck keeps the tables'
-#   stiffness from 0.289 m.
+#   pitch-link length is marked FIXME). MBDyn models the blade from the lag hinge to the pitch
+#   bearing at 0.432 m as rigid; the deck keeps the tables' stiffness from 0.289 m and no pitch
+#   bearing (with a rigid link its radius changes nothing in the linear model). Following MBDyn
+#   instead (root_radius 0.432 m, the bearing on the hub) would put the tables' 0.28-0.432 m mass
+#   on the hub's link, which rotor.hub holds rigid and massless: lumped at the new root it moves
+#   the rigid lag frequency by +1.1e-3 to +1.3e-3 (flap +6e-5 to +7.5e-5; swept and rectangular
+#   tip), while the rigid blade to the bearing itself changes 1T by +0.17 to +0.21% and the other
+#   modes and the lag damping at 265 rev/min by 0.13% or less (docs/reference-rotorcraft.md,
+#   docs/studies/puma_checks.py).
 # Speed: 267.4 rev/min, puma.set's Omega = (267.4/60)*2*pi (issue 26 names 265 rev/min; the
 #   damping at both is in docs/reference-rotorcraft.md).
 # Tables: blade_*_u of puma_blade.m (the rectangular-tip blade's own tables, also its centre of

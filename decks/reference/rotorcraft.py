@@ -35,9 +35,10 @@ the fan plot is against the ratio to it."""
 
 ASSUMED_RIGID_PITCH_LINK = None
 """Pitch-link stiffness of every rotorcraft deck: None, a rigid link (pitch fixed at the root,
-``root: articulated``). No copied file gives it. For the UH-60A the rigid link is the stiffest
-assumption and still gives the lowest torsion below the digitized one (1T at rest 18.6 Hz against
-20.56 Hz: docs/reference-rotorcraft.md), so no finite spring can bring it nearer; MBDyn's Puma
+``root: articulated``). No copied file gives it. For the UH-60A the rigid link puts the torsion
+mode 2.6-3.5% above the digitized one at 0.5-0.8 of the speed (docs/reference-rotorcraft.md); a
+finite link lowers it (about 3e5 N m/rad would meet the digitized curve at 0.5), but that value
+would be a fit to the curve the deck is checked against, so the rigid link stays; MBDyn's Puma
 model marks its pitch-link length FIXME."""
 
 
@@ -328,6 +329,53 @@ def dymore_offset(data: dict[str, Any]) -> float:
     return float(data["mass"][-1, 0] / MM - data["dymore"]["s"][-1])
 
 
+def uh60a_quarter_chord_depth(ea: np.ndarray) -> float:
+    """The leading edge's distance ahead of the blade's quarter-chord line, m: ea.dat's value
+    on the straight blade (its most frequent one, 131.8 mm = a quarter of the 527.2 mm chord)."""
+    values, counts = np.unique(ea[:, 1], return_counts=True)
+    return float(-values[np.argmax(counts)] / MM)
+
+
+def uh60a_ea(ea: np.ndarray) -> Table:
+    """Elastic-axis offset from the deck's reference line (the quarter-chord line), m, y
+    forward: ea.dat (mm from the leading edge, negative aft) plus the leading edge's distance
+    ahead of the quarter chord; 0 inboard of the table's first station on the blade value (the
+    cuff, where ea.dat is a quarter of the cuff's own chord from its own leading edge)."""
+    depth = uh60a_quarter_chord_depth(ea)
+    blade = int(np.flatnonzero(np.isclose(ea[:, 1] / MM, -depth))[0])
+    return Table(ea[blade:, 0] / MM, ea[blade:, 1] / MM + depth, "ea.dat")
+
+
+def uh60a_datum_evidence(data: dict[str, Any]) -> dict[str, float]:
+    """Numbers that fix the datums of ea.dat and cg.dat (the deck header, docs): the leading
+    edge's depth ahead of the quarter chord and the Dymore chord, the largest difference of
+    the Dymore centre of mass from cg.dat at its stations (the last two, between cg.dat's tip
+    stations, left out), and the Dymore lifting line's offset from its beam axis on the
+    straight blade (its most frequent value) with the number of airstations there."""
+    dym = data["dymore"]
+    r = dym["s"] + dymore_offset(data)
+    cg = Table.of(data["cg"], "cg.dat", MM, MM)
+    text = (UH60A / "dymore_uh60a_rotor_blade.dat").read_text(encoding="utf-8")
+    zero = re.findall(r"@(?:SHEAR_CENTRE|CENTROID)_LOCATION\s*\{([^}]*)\}", text)
+    if any(float(v) != 0.0 for z in zero for v in z.split(",")):
+        raise ValueError("a Dymore shear centre or centroid off its beam axis")
+    active = re.search(r"^ {8}@AIRSTATION_POSITION \{(.*?)^ {8}\}", text, re.S | re.M)
+    chords = re.findall(r"@CHORD_LENGTH \{\s*([-+0-9.e]+)\s*\}", text)
+    if active is None:
+        raise ValueError("no lifting line in the Dymore table")
+    y = np.round([float(c.split(",")[1]) for c in
+                  re.findall(r"@COORDINATES \{([^}]*)\}", active.group(1))], 5)
+    values, counts = np.unique(y, return_counts=True)
+    chord_values, chord_counts = np.unique(np.array(chords, dtype=float), return_counts=True)
+    depth = uh60a_quarter_chord_depth(data["ea"])
+    return {"depth": depth, "chord": 4 * depth,
+            "dymore_chord": float(chord_values[np.argmax(chord_counts)]),
+            "cg_max": float(np.max(np.abs([cg.right(x) for x in r[:-2]] - dym["cg"][:-2]))),
+            "stations": float(len(r)), "lifting_line": float(values[np.argmax(counts)]),
+            "lifting_count": float(counts.max()), "airstations": float(len(y)),
+            "ea_start": float(uh60a_ea(data["ea"]).x[0])}
+
+
 UH60A_HUB_NOTE = (
     "The Davis tables start at the hinge, r = {r0:g} m (mass.dat, flapping_stiffness.dat: "
     "the first row), where the UH-60A's elastomeric bearing carries coincident flap and lag "
@@ -339,8 +387,8 @@ UH60A_HUB_NOTE = (
     "gives it the values of the next interval (its {gap:.2g} kg at the hinge has no arm "
     "about it). No file gives hinge springs or a lag damper: none (the normal modes are "
     "undamped). Pitch: fixed at the root, a rigid pitch link (ASSUMED: no file gives its "
-    "stiffness; the rigid link gives the highest 1T the tables allow, still below the digitized "
-    "one, docs/reference-rotorcraft.md)."
+    "stiffness; the rigid link, the stiffest, puts the torsion mode 3% above the digitized one, "
+    "docs/reference-rotorcraft.md)."
 )
 
 
@@ -379,6 +427,7 @@ def uh60a(ei_scale: float | None = None) -> tuple[dict[str, Any], list[str], dic
         "GJ": Table.of(d["gj"], "torsional_stiffness.dat", MM),
         "Jt": from_gap(Table.of(d["jt"], "torsional_inertia.dat", MM)),
         "cg": Table.of(d["cg"], "cg.dat", MM, MM),
+        "ea": uh60a_ea(d["ea"]),
         "twist": Table.of(d["twist"], "twist.dat", MM),
         "sweep": Table(np.concatenate([[r0], quarter[sweep_x, 0] / MM]),
                        np.concatenate([[0.0], quarter[sweep_x, 1] / MM]), "quarter_line.dat"),
@@ -387,10 +436,12 @@ def uh60a(ei_scale: float | None = None) -> tuple[dict[str, Any], list[str], dic
     }
 
     def row(v: dict[str, float]) -> dict[str, Any]:
-        jx = v["Jt"] + v["m"] * v["cg"] ** 2
+        cg = v["cg"] - v["sweep"]  # cg.dat is from the straight axis, the reference is swept
+        jx = v["Jt"] + v["m"] * cg**2
         return {"m": v["m"], "Jx": jx, "Jy": 0.0, "Jz": jx, "EA": v["EA"], "GAy": v["GA"],
                 "GAz": v["GA"], "GJ": v["GJ"], "EIy": v["EIy"], "EIz": v["EIz"],
-                "twist": v["twist"], "cg": [v["cg"], 0.0], "sweep": v["sweep"]}
+                "twist": v["twist"], "cg": [round(cg, 9), 0.0], "ea": [round(v["ea"], 9), 0.0],
+                "sweep": v["sweep"]}
 
     rows, _ = section_rows(tables, row, r0, tip)
     hub = Hub((Hinge("flap", r0), Hinge("lag", r0)), None, 0.0, ASSUMED_RIGID_PITCH_LINK, r0,
@@ -401,7 +452,7 @@ def uh60a(ei_scale: float | None = None) -> tuple[dict[str, Any], list[str], dic
                             "tables of Davis 1981 (NASA) as in SONATA."),
             **rotor_mapping(hub, tip, rpm), "mesh": "auto", "sections": rows}
     chord = d["chord"]
-    ea = d["ea"]
+    ev = uh60a_datum_evidence(d)
     header = [
         "bladecli rotorcraft gallery: UH-60A Black Hawk main-rotor blade.",
         "Rotor: Sikorsky UH-60A, 4 blades, articulated (elastomeric bearing), "
@@ -425,27 +476,39 @@ def uh60a(ei_scale: float | None = None) -> tuple[dict[str, Any], list[str], dic
         "non-rotating elastic flap modes, which no hinge spring moves, are 16-17% above the "
         "digitized ones with the Davis values and 3-4% below with the lower ones "
         "(docs/reference-rotorcraft.md, docs/studies/uh60a_fanplot.py).",
-        "Axes and signs: the reference line is the elastic axis; y forward (toward the "
-        "leading edge, the direction of rotation), z up. cg.dat is the centre of mass from the "
-        "elastic axis in mm, negative aft: the Dymore table gives the same numbers as its "
-        "centre of mass about its beam axis (shear centre 0), and the same frame's quarter "
-        "chord goes negative on the aft-swept tip (quarter_line.dat, and the Dymore lifting "
-        "line's y = -0.16 m there); so cg y = cg.dat / 1000, z = 0.",
-        "Sweep: the quarter line's in-plane offset (quarter_line.dat: 0 from "
-        f"{straight[0, 0]:g} to {straight[-1, 0]:g} mm, {quarter[-1, 1]:g} mm at "
-        f"{quarter[-1, 0]:g} mm), the elastic axis assumed to follow it over the tip (ea.dat: "
-        f"the elastic axis stays {ea[-1, 1]:g} mm from the leading edge, "
-        f"{-ea[-1, 1] / chord[-1, 1]:.3f} of the {chord[-1, 1]:g} mm chord, i.e. on the quarter "
-        "chord, from 7191.8 mm to the tip). ea.dat's other offsets (-52.71 mm inboard of "
-        "1048 mm, -141.7 mm from 6018 to 6825 mm) are not modelled (the deck has no "
-        "elastic-axis field; the reference line is straight there), nor the quarter line's "
-        "root offset (50 mm at 1220 mm, the cuff fairing).",
+        "Reference line: the blade's quarter-chord line, y forward (toward the leading edge, "
+        "the direction of rotation), z up; straight to "
+        f"{straight[-1, 0]:g} mm, then the swept tip's quarter line as sweep (quarter_line.dat: "
+        f"{quarter[-1, 1]:g} mm at {quarter[-1, 0]:g} mm; its root offset, 50 mm at 1220 mm, "
+        "the cuff fairing, is left out). The datums were read from the sources as follows.",
+        "ea.dat is the elastic axis from the local leading edge, mm, negative aft, and every "
+        f"value is a quarter of a chord: {ev['depth'] * MM:g} mm = {ev['chord'] * MM:.1f} / 4 (the "
+        f"Dymore airfoil chord {ev['dymore_chord'] * MM:.1f} mm), 141.7 mm = 566.8 / 4 over "
+        "6018-6825 mm (the chord with the trim tab: Dymore 565.7-570.6 mm there) and 52.71 mm "
+        "= 210.8 / 4 at the cuff: the elastic axis lies on the local quarter chord. With the "
+        "leading edge on a straight line (the tab extends the trailing edge), ea y = (ea.dat + "
+        f"{ev['depth'] * MM:g}) / 1000: 0, and -9.9 mm over the tab; 0 inboard of "
+        f"{ev['ea_start'] * MM:g} mm (the cuff, its own chord and leading edge); on the swept tip "
+        "0 (the tip's own quarter chord); z = 0. The Dymore beam agrees on the straight blade: "
+        f"shear centre and centroid 0 at all {ev['stations']:.0f} stations, its lifting line "
+        f"{ev['lifting_line'] * MM:.1f} mm from the beam axis at {ev['lifting_count']:.0f} of "
+        f"{ev['airstations']:.0f} airstations (it moves the lifting line over the tab, not the beam).",
+        "cg.dat is the centre of mass in mm, negative aft, from the straight blade's elastic "
+        "axis extended to the tip (the straight beam of the tables): the Dymore table's centre "
+        "of mass about its straight beam axis is cg.dat interpolated, within "
+        f"{ev['cg_max'] * MM:.2f} mm at {ev['stations'] - 2:.0f} of its {ev['stations']:.0f} stations "
+        "(the last two lie between cg.dat's tip stations); negative is aft as the Dymore "
+        "lifting line goes to -162 mm on the aft-swept tip. The datum is straight over the "
+        "tip: from the straight line the tip's centre of mass lies at 0.16 c behind the local "
+        "leading edge (8178 mm: -145.49 mm, the quarter line -195.79 mm), from a swept elastic "
+        "axis it would lie at 0.52 c. So cg y = cg.dat / 1000 - sweep (+50.3 mm at the tip), "
+        "z = 0.",
         "Twist: twist.dat (deg, nose up positive, as the deck), constant inboard of its "
         f"first station ({d['twist'][0, 0]:g} mm). Chord (not a deck field): chord.dat, "
         f"{chord[0, 1]:g} mm at {chord[0, 0]:g} mm, {chord[1, 1]:g} to {chord[-1, 1]:g} mm "
         "outboard.",
-        "Inertia: Jx = torsional_inertia.dat (about the centre of mass) + m cg^2, about the "
-        "reference line; Jz = Jx, Jy = 0 (thin section). The torsional inertia is zero from "
+        "Inertia: Jx = torsional_inertia.dat (about the centre of mass) + m cg^2 (cg from the "
+        "reference line), about the reference line; Jz = Jx, Jy = 0 (thin section). The torsional inertia is zero from "
         "381.0 to 591.8 mm in the table: the first non-zero value is used there (ASSUMED; "
         "inertia of the hinge region in pitch).",
         "Built by: python decks/reference/build.py (decks/reference/rotorcraft.py), which "
@@ -540,11 +603,17 @@ def puma(swept: bool) -> tuple[dict[str, Any], list[str], dict[Any, str]]:
               f"Lag damper: linear, {damper:g} N m s/rad on the lag hinge (puma_blade.m, "
               "`linear viscous, 7000`, MBDyn's linear lag damper). "
               "No file gives hinge springs: none. Pitch fixed at the blade root (rigid pitch "
-              "link, as MBDyn's model; its pitch-link length is marked FIXME), so the pitch "
-              f"bearing at {bearing_x:g} m is not in the deck (with a pitch link it would sit "
-              "inside the elastic blade, which rotor.hub does not model). MBDyn models the blade "
-              f"from the lag hinge to the pitch bearing as rigid; the deck keeps the tables' "
-              f"stiffness from {r0:g} m.")
+              "link, as MBDyn's model; its pitch-link length is marked FIXME). MBDyn models the "
+              f"blade from the lag hinge to the pitch bearing at {bearing_x:g} m as rigid; the "
+              f"deck keeps the tables' stiffness from {r0:g} m and no pitch bearing (with a rigid "
+              "link its radius changes nothing in the linear model). Following MBDyn instead "
+              f"(root_radius {bearing_x:g} m, the bearing on the hub) would put the tables' "
+              f"{first:g}-{bearing_x:g} m mass on the hub's link, which rotor.hub holds rigid "
+              "and massless: lumped at the new root it moves the rigid lag frequency by "
+              "+1.1e-3 to +1.3e-3 (flap +6e-5 to +7.5e-5; swept and rectangular tip), while the "
+              "rigid blade to the bearing itself changes 1T by +0.17 to +0.21% and the other "
+              "modes and the lag damping at 265 rev/min by 0.13% or less "
+              "(docs/reference-rotorcraft.md, docs/studies/puma_checks.py).")
     rpm = puma_rpm(puma_set)
     kind = "swept-tip research blade" if swept else "rectangular-tip blade"
     name = f"SA 330 Research Puma main-rotor blade, {kind} (Bousman et al. 1996)"

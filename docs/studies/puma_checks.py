@@ -110,6 +110,76 @@ def closed_form(data: dict[str, Any]) -> tuple[float, float]:
     return float(np.sqrt(1 + e_flap * s1b / ib)), float(np.sqrt(e_lag * s1z / iz))
 
 
+def stiffen_inboard(data: dict[str, Any], radius: float,
+                    factor: float = RIGID) -> dict[str, Any]:
+    """The deck with its rows inboard of ``radius`` (m) stiffened by ``factor``: MBDyn's rigid
+    blade between the hinges and the pitch bearing (a row pair at ``radius``, the tables
+    interpolated there; mass and inertia unchanged)."""
+    e, tip = data["rotor"]["root_radius"], data["rotor"]["radius"]
+    cut = (radius - e) / (tip - e)
+    rows = data["sections"]
+    k = next(i for i, row in enumerate(rows) if row["span"] > cut)
+    a, b = rows[k - 1], rows[k]
+    t = (cut - a["span"]) / (b["span"] - a["span"])
+    mid = {key: (a[key] + t * (b[key] - a[key]) if isinstance(a[key], float) else a[key])
+           for key in a}
+    stiff = ("EA", "GAy", "GAz", "GJ", "EIy", "EIz")
+    inner = [{key: (v * factor if key in stiff else v) for key, v in row.items()}
+             for row in [*rows[:k], {**mid, "span": cut}]]
+    return {**data, "sections": [*inner, {**mid, "span": cut}, *rows[k:]]}
+
+
+def bearing_root_closed_form(data: dict[str, Any], radius: float) -> tuple[float, float]:
+    """Rigid flap and lag per rev if the blade started at the pitch bearing (``radius``, m):
+    the deck's mass inboard of it (the tables' and the point masses) lumped at the new root,
+    the only place ``rotor.hub`` can carry it (its link between hinges and root is massless)."""
+    e, tip = data["rotor"]["root_radius"], data["rotor"]["radius"]
+    cut = (radius - e) / (tip - e)
+    rows = stiffen_inboard(data, radius, 1.0)["sections"]
+    inner = rows[:next(i for i, row in enumerate(rows) if row["span"] >= cut) + 1]
+    r = e + np.array([row["span"] for row in inner]) * (tip - e)
+    m = np.array([row["m"] for row in inner])
+    points = data.get("masses", [])
+    mass = float(np.sum((m[1:] + m[:-1]) * np.diff(r)) / 2) + sum(p["m"] for p in points)
+    e_flap, e_lag = hinges(data)
+    out = []
+    for pivot in (e_flap, e_lag):
+        s1, inertia, own = deck_moments(data, pivot)
+        s1_in, i_in, _ = moments(inner, e, tip, pivot)
+        for p in points:
+            arm = e + p["span"] * (tip - e) - pivot
+            s1_in, i_in = s1_in + p["m"] * arm, i_in + p["m"] * arm**2
+        arm = radius - pivot
+        out.append((s1 - s1_in + mass * arm, inertia - i_in + mass * arm**2, own))
+    (s1b, ib, _), (s1z, iz, own) = out
+    return float(np.sqrt(1 + e_flap * s1b / ib)), float(np.sqrt(e_lag * s1z / (iz + own)))
+
+
+def pitch_bearing_checks(rc: Any) -> None:
+    """Print what following MBDyn's hub (rigid blade from the hinges to the pitch bearing, or
+    the elastic blade starting there) changes against the deck, at 265 rev/min."""
+    print("Pitch bearing: the deck against MBDyn's rigid blade up to the bearing (265 rev/min)")
+    print("| deck | variant | 1L | 1F | 2F | 2L | 3F | 1T | 1L damped zeta |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for swept in (False, True):
+        data = rc.puma(swept)[0]
+        bearing = rc.matlab_scalar(rc.puma_sources()[1], "l_pitch_bearing_x")
+        for name, variant in (("deck", data), ("rigid to the bearing",
+                                               stiffen_inboard(data, bearing))):
+            normal = {m.label: m.frequency_per_rev for m in run_modes(
+                Deck.model_validate(rigid_free(variant)), rpm=265.0, count=8).modes}
+            lag = next(m for m in run_modes(Deck.model_validate(variant), rpm=265.0,
+                                            count=6).modes if m.label == "1L")
+            cells = " | ".join(f"{normal[k]:.5f}" for k in ("1L", "1F", "2F", "2L", "3F", "1T"))
+            print(f"| {'swept' if swept else 'rect.'} | {name} | {cells} | "
+                  f"{lag.damping_ratio:.4f} |")
+        nb, nz = closed_form(data)
+        nb_a, nz_a = bearing_root_closed_form(data, bearing)
+        print(f"  rigid closed form, {'swept' if swept else 'rect.'}: flap {nb:.6f} (deck) "
+              f"{nb_a:.6f} (root at {bearing:g} m, inboard mass lumped there: "
+              f"{nb_a / nb - 1:+.1e}); lag {nz:.6f} {nz_a:.6f} ({nz_a / nz - 1:+.1e})")
+
+
 def main() -> int:
     rc = rotorcraft()
     print("| deck | flap, lag hinge, m | 1F model /rev | 1F closed form | 1L model /rev "
@@ -156,6 +226,8 @@ def main() -> int:
         print(f"| {label} | {mode.frequency_per_rev:.3f} | {100 * mode.energy.torsion:.1f} | "
               f"{other.frequency_per_rev:.3f} | {100 * other.energy.torsion:.1f} | "
               f"{100 * (other.frequency_hz / mode.frequency_hz - 1):+.1f}% |")
+    print()
+    pitch_bearing_checks(rc)
     return 0
 
 

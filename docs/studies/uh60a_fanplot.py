@@ -15,6 +15,7 @@ from __future__ import annotations
 import importlib.util
 import sys
 from pathlib import Path
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -27,7 +28,9 @@ from bladecli.deck.schema import Deck  # noqa: E402
 
 CURVES = (("l1", "1L", "Lag 1"), ("f1", "1F", "Flap 1"), ("f2", "2F", "Flap 2"),
           ("f3", "3F", "Flap 3"), ("t1", "1T", "Torsion 1"))
-"""Digitized curve, model label, name. Bowen-Davies' Flap 1 is the rigid flap (the model's 1F)."""
+"""Digitized curve, the model label of its kind, name. Bowen-Davies' Flap 1 is the rigid flap
+(the model's 1F). The model mode compared with a curve is the one of the same rank
+(`fan_table`); where its label differs (veering pairs share their character) the table says so."""
 
 
 def rotorcraft() -> Any:
@@ -60,17 +63,48 @@ def ei_check(rc: Any) -> list[tuple[str, float, float, float]]:
             for curve, label in (("f2", "2F"), ("f3", "3F"))]
 
 
-def fan_table(rc: Any) -> tuple[np.ndarray, dict[str, np.ndarray], dict[str, np.ndarray]]:
-    """Model and digitized Hz at the tabulated speed ratios, by curve name."""
+def curve_order(fan: dict[str, np.ndarray]) -> list[str]:
+    """The digitized curves lowest first. They never cross (the same order at every tabulated
+    speed), so the k-th is compared with the model's k-th lowest mode.
+
+    Raises:
+        ValueError: two curves change places between speeds.
+    """
+    names = [n for n in fan if n != "x"]
+    orders = {tuple(sorted(names, key=lambda n: fan[n][i])) for i in range(len(fan["x"]))}
+    if len(orders) != 1:
+        raise ValueError(f"the digitized curves cross: {sorted(orders)}")
+    return list(orders.pop())
+
+
+def ranked_modes(deck: Deck, rpm: float, count: int) -> list[tuple[float, str]]:
+    """(Hz, label) of the ``count`` lowest modes, lowest first."""
+    modes = sorted(run_modes(deck, rpm=rpm, count=count + 3).modes,
+                   key=lambda m: m.frequency_hz)
+    return [(m.frequency_hz, m.label) for m in modes[:count]]
+
+
+def fan_table(rc: Any, ratios: Sequence[float] | None = None,
+              ) -> tuple[np.ndarray, dict[str, np.ndarray], dict[str, list[str]],
+                         dict[str, np.ndarray]]:
+    """Model and digitized Hz at the tabulated speed ratios (or those of ``ratios``, which
+    must be tabulated), by curve name: the model's k-th lowest mode against the k-th lowest
+    digitized curve (`curve_order`), with the model mode's label (largest kinetic energy)."""
     fan = rc.fanplot_table()
+    order = curve_order(fan)
     deck = deck_of(rc.uh60a()[0])
-    x = fan["x"]
-    model: dict[str, list[float]] = {c: [] for c, _, _ in CURVES}
+    rows = (range(len(fan["x"])) if ratios is None else
+            [int(np.flatnonzero(np.isclose(fan["x"], r))[0]) for r in ratios])
+    x = fan["x"][list(rows)]
+    model: dict[str, list[float]] = {c: [] for c in order}
+    labels: dict[str, list[str]] = {c: [] for c in order}
     for ratio in x:
-        freqs = frequencies(deck, ratio * rc.UH60A_RPM)
-        for curve, label, _ in CURVES:
-            model[curve].append(freqs.get(label, np.nan))
-    return x, {c: np.array(v) for c, v in model.items()}, {c: fan[c] for c, _, _ in CURVES}
+        for curve, (hz, label) in zip(order, ranked_modes(deck, ratio * rc.UH60A_RPM,
+                                                          len(order)), strict=True):
+            model[curve].append(hz)
+            labels[curve].append(label)
+    return (x, {c: np.array(v) for c, v in model.items()}, labels,
+            {c: fan[c][list(rows)] for c in order})
 
 
 def figure(rc: Any, path: Path) -> None:
@@ -126,17 +160,22 @@ def main(argv: list[str]) -> int:
     for label, ref, davis, dymore in ei_check(rc):
         print(f"| {label} | {ref:.3f} | {davis:.3f} | {100 * (davis / ref - 1):+.1f}% | "
               f"{dymore:.3f} | {100 * (dymore / ref - 1):+.1f}% |")
-    x, model, digitized = fan_table(rc)
+    x, model, labels, digitized = fan_table(rc)
     print()
     print("| speed | " + " | ".join(f"{name} digitized / model, Hz (diff)"
                                      for _, _, name in CURVES) + " |")
     print("| --- |" + " --- |" * len(CURVES))
     for i, ratio in enumerate(x):
         cells = []
-        for curve, _, _ in CURVES:
+        for curve, label, _ in CURVES:
             ref, val = digitized[curve][i], model[curve][i]
-            cells.append(f"{ref:.3f} / {val:.3f} ({100 * (val / ref - 1):+.1f}%)")
+            other = ("" if labels[curve][i] == label or val == 0.0  # rigid: free hinges
+                     else f", its {labels[curve][i]}")
+            cells.append(f"{ref:.3f} / {val:.3f} ({100 * (val / ref - 1):+.1f}%{other})")
         print(f"| {ratio:.1f} | " + " | ".join(cells) + " |")
+    print()
+    ev = rc.uh60a_datum_evidence(rc.uh60a_data())
+    print("Datums: " + ", ".join(f"{k} {v:g}" for k, v in ev.items()))
     figure(rc, ROOT / "docs" / "img" / "uh60a-fanplot.png")
     return 0
 
