@@ -476,8 +476,8 @@ def uh60a(ei_scale: float | None = None) -> tuple[dict[str, Any], list[str], dic
         "non-rotating elastic flap modes, which no hinge spring moves, are 16-17% above the "
         "digitized ones with the Davis values and 3-4% below with the lower ones "
         "(docs/reference-rotorcraft.md, docs/studies/uh60a_fanplot.py).",
-        "Reference line: the blade's quarter-chord line, y forward (toward the leading edge, "
-        "the direction of rotation), z up; straight to "
+        "Axes and signs: the reference line is the blade's quarter-chord line, y forward "
+        "(toward the leading edge, the direction of rotation), z up; straight to "
         f"{straight[-1, 0]:g} mm, then the swept tip's quarter line as sweep (quarter_line.dat: "
         f"{quarter[-1, 1]:g} mm at {quarter[-1, 0]:g} mm; its root offset, 50 mm at 1220 mm, "
         "the cuff fairing, is left out). The datums were read from the sources as follows.",
@@ -492,11 +492,13 @@ def uh60a(ei_scale: float | None = None) -> tuple[dict[str, Any], list[str], dic
         "0 (the tip's own quarter chord); z = 0. The Dymore beam agrees on the straight blade: "
         f"shear centre and centroid 0 at all {ev['stations']:.0f} stations, its lifting line "
         f"{ev['lifting_line'] * MM:.1f} mm from the beam axis at {ev['lifting_count']:.0f} of "
-        f"{ev['airstations']:.0f} airstations (it moves the lifting line over the tab, not the beam).",
+        f"{ev['airstations']:.0f} airstations (it moves the lifting line over the tab, not "
+        "the beam).",
         "cg.dat is the centre of mass in mm, negative aft, from the straight blade's elastic "
         "axis extended to the tip (the straight beam of the tables): the Dymore table's centre "
         "of mass about its straight beam axis is cg.dat interpolated, within "
-        f"{ev['cg_max'] * MM:.2f} mm at {ev['stations'] - 2:.0f} of its {ev['stations']:.0f} stations "
+        f"{ev['cg_max'] * MM:.2f} mm at {ev['stations'] - 2:.0f} of its "
+        f"{ev['stations']:.0f} stations "
         "(the last two lie between cg.dat's tip stations); negative is aft as the Dymore "
         "lifting line goes to -162 mm on the aft-swept tip. The datum is straight over the "
         "tip: from the straight line the tip's centre of mass lies at 0.16 c behind the local "
@@ -508,7 +510,8 @@ def uh60a(ei_scale: float | None = None) -> tuple[dict[str, Any], list[str], dic
         f"{chord[0, 1]:g} mm at {chord[0, 0]:g} mm, {chord[1, 1]:g} to {chord[-1, 1]:g} mm "
         "outboard.",
         "Inertia: Jx = torsional_inertia.dat (about the centre of mass) + m cg^2 (cg from the "
-        "reference line), about the reference line; Jz = Jx, Jy = 0 (thin section). The torsional inertia is zero from "
+        "reference line), about the reference line; Jz = Jx, Jy = 0 (thin section). The "
+        "torsional inertia is zero from "
         "381.0 to 591.8 mm in the table: the first non-zero value is used there (ASSUMED; "
         "inertia of the hinge region in pitch).",
         "Built by: python decks/reference/build.py (decks/reference/rotorcraft.py), which "

@@ -27,10 +27,10 @@
 #   slip), and the fan plot decides for the lower: the non-rotating elastic flap modes, which no
 #   hinge spring moves, are 16-17% above the digitized ones with the Davis values and 3-4% below
 #   with the lower ones (docs/reference-rotorcraft.md, docs/studies/uh60a_fanplot.py).
-# Reference line: the blade's quarter-chord line, y forward (toward the leading edge, the
-#   direction of rotation), z up; straight to 7605.54 mm, then the swept tip's quarter line as
-#   sweep (quarter_line.dat: -195.79 mm at 8178 mm; its root offset, 50 mm at 1220 mm, the cuff
-#   fairing, is left out). The datums were read from the sources as follows.
+# Axes and signs: the reference line is the blade's quarter-chord line, y forward (toward the
+#   leading edge, the direction of rotation), z up; straight to 7605.54 mm, then the swept tip's
+#   quarter line as sweep (quarter_line.dat: -195.79 mm at 8178 mm; its root offset, 50 mm at 1220
+#   mm, the cuff fairing, is left out). The datums were read from the sources as follows.
 # ea.dat is the elastic axis from the local leading edge, mm, negative aft, and every value is a
 #   quarter of a chord: 131.8 mm = 527.2 / 4 (the Dymore airfoil chord 527.3 mm), 141.7 mm = 566.8
 #   / 4 over 6018-6825 mm (the chord with the trim tab: Dymore 565.7-570.6 mm there) and 52.71 mm

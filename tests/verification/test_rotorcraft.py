@@ -17,10 +17,23 @@ Glossary: e hinge radius (m); S1 = int m (r - e) dr, I = int m (r - e)^2 dr abou
 * UH-60A non-rotating elastic flap modes 2F, 3F (no hinge spring moves them) against
   Bowen-Davies' fan plot at zero speed (fanplot_uh60a_bowen-davies-PhD.txt). Digitizing error:
   the digitized points are quantized at 0.037 Hz (one pixel; Fanplot_Bowen_Davies_Diss.csv),
-  1.2% of 2F. The deck is 3.6% (2F) and 2.4% (3F) below the digitized values, beyond that
+  1.2% of 2F. The deck is 4.0% (2F) and 2.7% (3F) below the digitized values, beyond that
   (docs/reference-rotorcraft.md: the Dymore stiffness that the deck uses, the root cuff);
   tolerance 5% = the pixel plus that measured offset. The Davis values as transcribed (x 1.45)
   are 16-17% above: outside it, which is the EI decision.
+* UH-60A fan plot at 0, 0.2, 0.5, 0.8 and 1 of the speed: the model's k-th lowest mode against
+  the k-th lowest digitized curve (they never cross), within one pixel (0.037 Hz) plus 4%, the
+  largest documented difference of the elastic modes (the non-rotating flap modes' 3-4%, the
+  torsion's 2.6-3.5% with the assumed rigid pitch link); Lag 1 and Flap 1 with the digitized
+  hinge stiffness added, sqrt(model^2 + digitized(0)^2) (a hinge spring adds a constant to
+  omega^2 of a rigid blade), from 0.2 on. The deck that took cg.dat from the swept line put the
+  torsion rank 9% low at rest: outside.
+* UH-60A offsets, recomputed from the raw tables: ea y = ea.dat + 131.8 mm (the leading edge a
+  quarter of the 527.2 mm chord ahead of the quarter chord) from 1588 mm out, cg y = cg.dat -
+  sweep (cg.dat from the straight axis), sweep the quarter line; to the deck's 9 digits. And the
+  datum evidence: the Dymore table's centre of mass is cg.dat at its stations (within 0.1 mm,
+  the tables' last digit, at all but its last two), its shear centre and centroid are 0, and
+  131.8 mm is a quarter of its airfoil chord (within 0.05 mm, ea.dat's last digit).
 """
 
 from __future__ import annotations
@@ -106,3 +119,67 @@ def test_rotorcraft_deck_runs_modes_without_a_warning(name: str, tmp_path: Path)
                                    str(tmp_path), "--no-plot"])
     assert res.exit_code == 0, res.output
     assert "warning" not in res.output.lower(), res.output
+
+
+PIXEL = 0.037
+"""Hz: the quantization of the digitized fan plot (Fanplot_Bowen_Davies_Diss.csv)."""
+
+DOCUMENTED = 0.04
+"""The largest documented difference of the elastic modes (module docstring)."""
+
+
+@pytest.fixture(scope="module")
+def fan(rc: Any) -> Any:
+    sys.path.insert(0, str(STUDIES))
+    study = _module(STUDIES / "uh60a_fanplot.py", "uh60a_fanplot")
+    return study.fan_table(rc, (0.0, 0.2, 0.5, 0.8, 1.0))
+
+
+@pytest.mark.parametrize("curve", ["l1", "f1", "f2", "f3", "t1"])
+def test_uh60a_fan_plot_matches_the_digitized_one(fan: Any, curve: str) -> None:
+    x, model, _, digitized = fan
+    hz, ref = model[curve], digitized[curve]
+    if curve in ("l1", "f1"):  # the digitized hub's hinge stiffness, added in quadrature
+        hz, ref, x = np.sqrt(hz**2 + ref[0] ** 2)[1:], ref[1:], x[1:]
+    for ratio, value, expected in zip(x, hz, ref, strict=True):
+        assert abs(value - expected) <= PIXEL + DOCUMENTED * expected, (curve, ratio)
+
+
+def _dat(name: str) -> np.ndarray:
+    return np.loadtxt(ROOT / "tests" / "data" / "uh60a" / f"{name}.dat", comments="#")
+
+
+def test_uh60a_offsets_recomputed_from_the_raw_tables() -> None:
+    import yaml
+
+    deck = yaml.safe_load((ROOT / "decks" / "reference" / "uh60a.yaml").read_text())
+    r0, tip = deck["rotor"]["root_radius"], deck["rotor"]["radius"]
+    rows = {round((r0 + row["span"] * (tip - r0)) * 1000, 1): row for row in deck["sections"]}
+    ea, cg, quarter = _dat("ea"), _dat("cg"), _dat("quarter_line")
+    for r_mm in (2543.0, 6421.0, 7521.0, 7784.0, 7979.0):  # stations of ea.dat and cg.dat
+        row = rows[r_mm]
+        sweep = 0.0 if r_mm <= 7605.54 else np.interp(r_mm, quarter[:, 0], quarter[:, 1])
+        k = np.flatnonzero(cg[:, 0] == r_mm)[0]
+        assert row["sweep"] == pytest.approx(sweep / 1000, abs=1e-9)
+        assert row["ea"][0] == pytest.approx((ea[k, 1] + 131.8) / 1000, abs=1e-9)
+        assert row["cg"][0] == pytest.approx((cg[k, 1] - sweep) / 1000, abs=1e-9)
+    assert rows[6421.0]["ea"][0] == pytest.approx(-0.0099, abs=1e-9)  # the trim-tab chord
+    assert rows[7979.0]["cg"][0] == pytest.approx((-80.81 + 127.72) / 1000, abs=1e-5)
+
+
+def test_uh60a_datums_from_the_dymore_table() -> None:
+    import re
+
+    text = (ROOT / "tests" / "data" / "uh60a" / "dymore_uh60a_rotor_blade.dat").read_text()
+    s = np.array([float(v) for v in re.findall(
+        r"@CURVILINEAR_COORDINATE\s*\{\s*([-+0-9.e]+)\s*\}\s*\{", text)])
+    com = np.array([float(v.split(",")[0]) for v in re.findall(
+        r"@CENTRE_OF_MASS_LOCATION\s*\{([^}]*)\}", text)])
+    centres = re.findall(r"@(?:SHEAR_CENTRE|CENTROID)_LOCATION\s*\{([^}]*)\}", text)
+    chord = [float(v) for v in re.findall(r"@CHORD_LENGTH \{\s*([-+0-9.e]+)", text)]
+    cg = _dat("cg")
+    r = s + _dat("mass")[-1, 0] / 1000 - s[-1]  # the Dymore beam ends at the tables' tip
+    assert len(s) == len(com) == 46 and len(centres) == 92
+    assert all(float(v) == 0.0 for c in centres for v in c.split(","))
+    assert np.max(np.abs(np.interp(r[:-2] * 1000, cg[:, 0], cg[:, 1]) - com[:-2] * 1000)) < 0.1
+    assert max(chord, key=chord.count) * 1000 / 4 == pytest.approx(131.8, abs=0.05)
