@@ -193,13 +193,6 @@ def run_sensitivity(
         deck, _ = tol_deck(deck, None, rpm=rpm, count=count, elements=elements)
         elements = None
     spec = with_coriolis(to_spec(deck, elements=elements), coriolis)
-    if spec.aero is not None and spec.needs_steady_solve:
-        raise ModelError(
-            f"sensitivities of {spec.name!r}: its aeroelastic modes are about a steady state, "
-            "and the change of the aerodynamic matrices with the state is not implemented "
-            "(the strips move with it; with aerodynamics physics.steady_state auto is the "
-            "loaded steady state); use --no-aero (the modes in vacuum) or, for a straight "
-            "radial blade, physics.steady_state: linear (the straight blade in the air)")
     if spec.aero is None:
         from bladecli.model.derivatives import require_aero
 
@@ -231,9 +224,9 @@ def _complex_sensitivity(spec: BladeSpec, params: Sequence[Parameter],
         steady_quadratic_derivatives,
     )
 
-    if not spec.needs_steady_solve:
-        from bladecli.model.aero import aero_of
+    from bladecli.model.aero import aero_of
 
+    if not spec.needs_steady_solve:
         require_linear(spec, "sensitivities")
         model = assemble(spec)
         return complex_sensitivities(straight_quadratic(model, aero=aero_of(spec, model)),
@@ -243,7 +236,9 @@ def _complex_sensitivity(spec: BladeSpec, params: Sequence[Parameter],
 
     blade = NonlinearBlade.of(spec)
     state = steady.solve_steady(blade, rpm_to_rad_s(spec.rpm if rpm is None else rpm))
-    qm = steady_quadratic(blade, state.q, steady.modal_model(blade, state))
+    model = steady.modal_model(blade, state)
+    air = aero_of(spec, model, blade, state.q, state.omega_rad_s)
+    qm = steady_quadratic(blade, state.q, model, aero=air)
     return complex_sensitivities(
         qm, params, modes, rpm=rpm, count=count, normalize=normalize,
         derivatives=lambda p: steady_quadratic_derivatives(blade, state, qm, p))

@@ -63,6 +63,7 @@ from bladecli.model.gyroscopic import gyroscopic_blocks, steady_gyroscopic_matri
 from bladecli.model.nonlinear import NonlinearBlade
 from bladecli.model.quadratic import QuadraticModel
 from bladecli.results import Sensitivity, SensitivityResult
+from bladecli.solvers.aero_steady import aero_path
 from bladecli.solvers.complex_modes import ComplexEigenSolution, modes_of, solve_complex
 from bladecli.solvers.sensitivity import select_modes
 from bladecli.solvers.steady import (
@@ -184,16 +185,18 @@ def steady_quadratic_derivatives(blade: NonlinearBlade, state: SteadyState, qm: 
         qm: the quadratic model about it (`bladecli.model.quadratic.steady_quadratic`).
         param: the parameter.
     """
-    if qm.aero is not None:
-        raise SelectionError(
-            "sensitivities of aeroelastic modes about a steady state are not available: the "
-            "strips move with the state, and the change of Ca and Ka with it is not "
-            "implemented; use a deck solved on the straight blade, or --no-aero")
     q, free = state.q, blade.free
     n = free.size
-    md = steady_derivatives(blade, state, param)
     blade_p = parameter_blade(blade, param)
-    v = state_derivative(blade, state, blade_p)
+    path = None
+    if qm.aero is not None:  # the air re-solved with the state (`aero_steady`, A10-A12)
+        path = aero_path(blade, state, param)
+        v = path.v
+        md = steady_derivatives(blade, state, param, direction=v,
+                                moved_tangent=path.tangent_change())
+    else:
+        v = state_derivative(blade, state, blade_p)
+        md = steady_derivatives(blade, state, param, direction=v)
     spec = blade.spec
     dG1 = sp.csr_matrix((n, n))
     if qm.coriolis:
@@ -218,8 +221,13 @@ def steady_quadratic_derivatives(blade: NonlinearBlade, state: SteadyState, qm: 
             dC = dC + moved
     # in the model's coordinates with the T of the state held fixed, as `steady_derivatives`
     basis = blade.root_basis(q)
+    dCa = dKa = None
+    if path is not None:
+        moved_air = path.aero_change(qm.model)
+        if moved_air is not None:
+            dCa, dKa = moved_air
     return QuadraticDerivatives(param, md.dM, md.dK0, basis.congruence(dG1),
-                                basis.congruence(dC))
+                                basis.congruence(dC), dCa, dKa)
 
 
 def eigenvalue_derivatives(sol: ComplexEigenSolution, j: int,

@@ -48,6 +48,7 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import scipy.sparse as sp
@@ -562,8 +563,8 @@ class SteadyTracker:
         return self._models[w]
 
 
-def _full_tangent(blade: NonlinearBlade, q: np.ndarray, omega2: float,
-                  jacobian: sp.csr_matrix | None = None) -> sp.csr_matrix:
+def full_tangent(blade: NonlinearBlade, q: np.ndarray, omega2: float,
+                 jacobian: sp.csr_matrix | None = None) -> sp.csr_matrix:
     """-R^T (dr/dq) T of `bladecli.model.nonlinear.linearize`, on all DOFs."""
     J = blade.jacobian(q, omega2) if jacobian is None else jacobian
     return -(blade.row_transform(q) @ J @ blade.local_transform(q)).tocsr()
@@ -577,8 +578,9 @@ alone has a truncation error of 2e-6 (relative, on d omega/dp) at 3e-4 and a rou
 of 2e-6 at 1e-5; the extrapolation removes the first to ~1e-9 and keeps the second below 1e-7."""
 
 
-def steady_derivatives(blade: NonlinearBlade, state: SteadyState, param: Parameter
-                       ) -> MatrixDerivatives:
+def steady_derivatives(blade: NonlinearBlade, state: SteadyState, param: Parameter, *,
+                       direction: np.ndarray | None = None,
+                       moved_tangent: sp.csr_matrix | None = None) -> MatrixDerivatives:
     """dM/dp and dK/dp of the model about a steady state, with the change of the state.
 
     The model about the state is K(q(p), p), M(q(p), p), with q(p) the equilibrium
@@ -598,6 +600,12 @@ def steady_derivatives(blade: NonlinearBlade, state: SteadyState, param: Paramet
         blade: the geometrically exact blade.
         state: its steady state (with its Jacobian).
         param: the parameter.
+        direction: dq/dp when the caller has it (with the air re-solved,
+            `bladecli.solvers.aero_steady`); default `state_derivative`.
+        moved_tangent: the change of K beyond dK/dp|_q (free DOFs, the model's coordinates)
+            when the caller has it (the aerodynamic loads frozen at every state, as
+            `modal_model`: `bladecli.solvers.aero_steady.AeroPath.tangent_change`); default
+            (dK/dq)[dq/dp] of `full_tangent`.
 
     In hinge coordinates (a free root DOF, `bladecli.model.nonlinear.linearize`) the
     derivatives are transformed with the T of the state, ``T^T dA T``: T moves with the state
@@ -613,10 +621,10 @@ def steady_derivatives(blade: NonlinearBlade, state: SteadyState, param: Paramet
     q = state.q
     free = blade.free
     blade_p = parameter_blade(blade, param)
-    v = state_derivative(blade, state, blade_p)
+    v = state_derivative(blade, state, blade_p) if direction is None else direction
     basis = blade.root_basis(q)
     if basis.identity:
-        K_p = _full_tangent(blade_p, q, w2)[free][:, free]
+        K_p = full_tangent(blade_p, q, w2)[free][:, free]
     else:
         # dK/dp|_q: its material part (dD) annihilates the rigid hinge motions of the state
         # as K's does, so it is assembled on the relative coordinates (`linearize`)
@@ -624,10 +632,13 @@ def steady_derivatives(blade: NonlinearBlade, state: SteadyState, param: Paramet
         K_p = (basis.material(blade_p.local_tangent(q, J_m))
                + basis.congruence(blade_p.local_tangent(q, J_r)))
     M_p = blade_p.mass_matrix(q)
-    dK_q = along_state(lambda x: _full_tangent(blade, x, w2), blade, q, v)
-    if dK_q is not None:
+    if moved_tangent is not None:
+        K_p = K_p + moved_tangent
+    elif (dK_q := along_state(lambda x: full_tangent(blade, x, w2), blade, q, v)) is not None:
         K_p = K_p + basis.congruence(dK_q[free][:, free])
-        M_p = M_p + along_state(blade.mass_matrix, blade, q, v)
+    dM_q = along_state(blade.mass_matrix, blade, q, v)
+    if dM_q is not None:
+        M_p = M_p + dM_q
     dK = sp.csr_matrix(K_p)
     dM = basis.congruence(M_p[free][:, free])
     return MatrixDerivatives(parameter=param, dM=dM, dK0=dK, dK2=sp.csr_matrix(dK.shape))
@@ -667,15 +678,31 @@ def along_state(f: Callable[[np.ndarray], sp.csr_matrix], blade: NonlinearBlade,
                 q: np.ndarray, v: np.ndarray) -> sp.csr_matrix | None:
     """(df/dq)[v] of a matrix-valued function of the state (`DIRECTION_STEP`), or None when
     v = 0: central differences at eps and eps/2, Richardson-extrapolated."""
-    rot = np.zeros(q.size, dtype=bool)
-    rot.reshape(-1, NDOF)[:, 3:] = True
-    size = max(float(np.max(np.abs(v[rot]), initial=0.0)),
-               float(np.max(np.abs(v[~rot]), initial=0.0)) / blade.spec.length)
+    size = state_size(blade, v)
     if size == 0.0:
         return None
+    return richardson(lambda t: f(q + t * v), DIRECTION_STEP / size)
 
-    def central(eps: float) -> sp.csr_matrix:
-        return (f(q + eps * v) - f(q - eps * v)) / (2.0 * eps)
 
-    eps = DIRECTION_STEP / size
-    return (4.0 * central(0.5 * eps) - central(eps)) / 3.0
+def state_size(blade: NonlinearBlade, v: np.ndarray) -> float:
+    """Size of a change of the state: its largest rotation (rad) or displacement per blade
+    length (the unit of `DIRECTION_STEP`)."""
+    rot = np.zeros(v.size, dtype=bool)
+    rot.reshape(-1, NDOF)[:, 3:] = True
+    return max(float(np.max(np.abs(v[rot]), initial=0.0)),
+               float(np.max(np.abs(v[~rot]), initial=0.0)) / blade.spec.length)
+
+
+def richardson(g: Callable[[float], Any], eps: float, levels: int = 2) -> Any:
+    """g'(0) by central differences at eps, eps/2, ... (``levels`` of them), Richardson-
+    extrapolated: two levels cancel the error eps^2 g'''(0) / 6 of the first and leave
+    eps^4 g^(5)(0) / 480; three cancel that too."""
+
+    def central(h: float) -> Any:
+        return (g(h) - g(-h)) / (2.0 * h)
+
+    table = [central(eps / 2.0**k) for k in range(levels)]
+    for order in range(1, levels):
+        w = 4.0**order
+        table = [(w * table[k + 1] - table[k]) / (w - 1.0) for k in range(len(table) - 1)]
+    return table[0]
