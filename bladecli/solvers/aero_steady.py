@@ -70,12 +70,14 @@ length of the state, and the largest relative change of the section data (module
 PATH_LEVELS = 3
 """Central differences of the path derivatives (A11): at PATH_STEP, 1/2 and 1/4 of it."""
 
-GMRES_RTOL = 1.0e-11
-"""Relative residual of the GMRES solve of (A10): the operator's own error (the central
-difference of J_air v) is ~1e-10 of it, so the solve is not the limit."""
+GMRES_RTOL = 1.0e-9
+"""Relative residual of the GMRES solve of (A10). Its operator is a central difference, linear
+only to its own error (~1e-10 of it): GMRES's closing check of the true residual failed at
+1e-11 on the NREL 5MW blade with BEM whose Krylov residual had reached 5e-16 in 3 steps."""
 
 GMRES_MAXITER = 60
-"""Krylov vectors of (A10) before giving up (hover needs 2: J_air has rank one)."""
+"""Krylov vectors of (A10) before giving up (measured: 2 in hover, where J_air has rank one;
+3 with BEM on the NREL 5MW blade)."""
 
 
 def aero_loads(blade: NonlinearBlade) -> AeroLoads | None:

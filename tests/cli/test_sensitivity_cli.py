@@ -77,11 +77,6 @@ def test_span_ranges_and_indices(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize("deck", DECKS, ids=lambda p: p.name)
 def test_every_shipped_deck_runs_with_defaults(deck: Path, tmp_path: Path) -> None:
-    if "aerodynamics: quasi-steady" in deck.read_text(encoding="utf-8"):
-        # aeroelastic modes about the loaded steady state (these decks' default) have no
-        # sensitivities (refused with exit 1, tests/unit/test_aero.py); about the straight
-        # blade they are tested in tests/verification/test_aero_sensitivity.py
-        pytest.skip("sensitivities of aeroelastic modes about a steady state are not available")
     res = _run(str(deck), "--out", str(tmp_path), "--no-plot", "--count", "6")
     assert res.exit_code == 0, res.output
     assert (tmp_path / "sensitivity.csv").exists()

@@ -230,32 +230,33 @@ def test_cli_wind_bem_and_none_run(tmp_path: Path):
 
 def test_sensitivity_of_aeroelastic_modes(tmp_path: Path):
     """`blade sensitivity` of the hover deck: the aeroelastic d zeta/dp and d f/dp of the aero
-    section data (their values are checked against finite differences in
-    tests/verification/test_aero_sensitivity.py); --no-aero refuses them (exit 2)."""
-    # the deck's default state is the loaded steady state, about which the aeroelastic
-    # sensitivities are refused (exit 1); about the straight blade they are given
-    refused = runner.invoke(app, ["sensitivity", str(HOVER), "--params", "chord", "--modes",
-                                  "1F", "--count", "4", "--elements", "12",
-                                  "--out", str(tmp_path / "r")])
-    assert refused.exit_code == 1 and "Traceback" not in refused.output, refused.output
+    section data, about the loaded steady state (the deck's default) and about the straight
+    blade (physics.steady_state: linear); their values are checked against finite differences
+    in tests/verification/test_aero_sensitivity.py. --no-aero refuses them (exit 2)."""
     linear = tmp_path / "hover-linear.yaml"
     text = HOVER.read_text(encoding="utf-8")
     assert "  aerodynamics: quasi-steady\n" in text
     linear.write_text(text.replace("  aerodynamics: quasi-steady\n",
                                    "  aerodynamics: quasi-steady\n  steady_state: linear\n"),
                       encoding="utf-8")
-    args = ["sensitivity", str(linear), "--params", "chord,lift_slope@0.5:1,ac,m", "--modes",
-            "1F", "--count", "4", "--elements", "12", "--json"]
-    res = runner.invoke(app, [*args, "--out", str(tmp_path / "s")])
-    assert res.exit_code == 0, res.output
-    doc = json.loads(res.stdout)
-    rows = {e["parameter_label"]: e for e in doc["entries"]}
-    assert set(rows) == {"chord", "lift_slope@0.5:1", "ac", "m"}
-    assert rows["chord"]["d_damping_ratio_dp"] > 0.0  # more chord, more lift damping
-    assert rows["chord"]["unit"] == "m" and rows["lift_slope@0.5:1"]["unit"] == "1/rad"
-    res = runner.invoke(app, [*args, "--no-aero", "--out", str(tmp_path / "v")])
-    assert res.exit_code == 2
-    assert "aerodynamic section data" in res.output and "Traceback" not in res.output
+    docs = {}
+    for deck in (HOVER, linear):
+        args = ["sensitivity", str(deck), "--params", "chord,lift_slope@0.5:1,ac,m", "--modes",
+                "1F", "--count", "4", "--elements", "12", "--json"]
+        res = runner.invoke(app, [*args, "--out", str(tmp_path / deck.stem)])
+        assert res.exit_code == 0, res.output
+        doc = json.loads(res.stdout)
+        rows = {e["parameter_label"]: e for e in doc["entries"]}
+        assert set(rows) == {"chord", "lift_slope@0.5:1", "ac", "m"}
+        assert rows["chord"]["d_damping_ratio_dp"] > 0.0  # more chord, more lift damping
+        assert rows["chord"]["unit"] == "m" and rows["lift_slope@0.5:1"]["unit"] == "1/rad"
+        docs[deck.stem] = rows
+        res = runner.invoke(app, [*args, "--no-aero", "--out", str(tmp_path / "v")])
+        assert res.exit_code == 2
+        assert "aerodynamic section data" in res.output and "Traceback" not in res.output
+    # the coning under thrust changes the flap mode's damping derivative, but not its sign
+    loaded, straight = docs[HOVER.stem]["chord"], docs[linear.stem]["chord"]
+    assert loaded["d_damping_ratio_dp"] != straight["d_damping_ratio_dp"]
 
 
 def test_min_damping_gate_reads_the_aeroelastic_damping(tmp_path: Path):

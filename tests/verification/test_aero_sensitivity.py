@@ -1,4 +1,5 @@
-"""Sensitivities of aeroelastic eigenvalues (issue 25 item 4) against finite differences.
+"""Sensitivities of aeroelastic eigenvalues (issue 25 item 4) against finite differences:
+about the straight blade, and about the loaded steady state (`bladecli.solvers.aero_steady`).
 
 Glossary:
     s        complex eigenvalue of (s^2 M + s (G + C + Ca) + K + Ka) x = 0, 1/s
@@ -41,10 +42,8 @@ LABELS = ("1L", "1F", "2F", "1T")
 
 @pytest.fixture(scope="module")
 def hover_spec():
-    # about the straight blade: aeroelastic sensitivities about a steady state (the default
-    # with aerodynamics) are not implemented
-    import dataclasses
-
+    # about the straight blade (physics.steady_state: linear); about the loaded steady state,
+    # the deck's default, below (test_loaded_...)
     spec = to_spec(load_deck(DECKS / "hover-articulated.yaml"), elements=12)
     return dataclasses.replace(spec, steady_state="linear")
 
@@ -105,3 +104,145 @@ def test_node_weights_of_a_span_range():
     values = np.arange(5.0)
     assert node_weights(span, values, 0.25, 0.75, False).tolist() == [0, 1, 1, 0, 0]
     assert node_weights(span, values, 0.5, 1.0, True).tolist() == [0, 0, 2, 3, 4]
+
+
+# ----------------------------------------------------------------------------------------------
+# about the loaded steady state (the default with aerodynamics; docs/theory.md A10-A12)
+#
+# FD of the whole pipeline: the changed deck's steady state re-solved (its inflow or BEM
+# induction with it), its modal model, Ca, Ka and complex modes; central differences D(h),
+# D(2h), D(4h), Richardson R(h) = (4 D(h) - D(2h)) / 3 (truncation h^4), R(2h) likewise (16
+# times it): |R(2h) - R(h)| bounds the truncation of R(h) with a margin of 15. Round-off: the
+# steady state is converged to `STEP_RTOL` (1e-10) of itself, so an eigenvalue to about
+# EPS_STEADY |s|, and R(h) carries (4 + 1/2) / 3 EPS_STEADY |s| / h of it (2 taken). The
+# step h = 1e-2 of the parameter's reference value balances both (measured on the hover deck:
+# truncation estimates 1e-9 to 2e-5 of ds/dp, round-off 1e-8).
+# The analytic side has its own error, its central differences' (A10's J_air v and the state
+# derivatives at `DIRECTION_STEP`, A11's path derivatives at `PATH_STEP`): estimated by the
+# change of ds/dp when both steps are halved (their truncation falls 16- and 64-fold, their
+# round-off doubles), twice that taken.
+
+EPS_STEADY = 1.0e-10
+REL_STEP = 1.0e-2
+HINGE_RTOL = 2.0e-6
+"""The model's own consistency in hinge coordinates: `linearize` assembles the material part
+as Z K_m Z, equal to T^T K_m T only as far as K_m annihilates the rigid motions of the
+deflected blade (up to the interpolation of rotation vectors), and A12 uses that identity.
+Measured on the hover deck: d s/d chord of 2F differs from the finite differences by 8.5e-7
+of itself whatever the steps (PATH_STEP 3e-3 to 2e-2, DIRECTION_STEP halved)."""
+
+
+def _loaded_sensitivities(spec, names: str, labels, count: int):
+    from bladecli.model.aero import aero_of
+    from bladecli.model.nonlinear import NonlinearBlade
+    from bladecli.model.quadratic import steady_quadratic
+    from bladecli.solvers import steady
+    from bladecli.solvers.complex_sensitivity import steady_quadratic_derivatives
+
+    blade = NonlinearBlade.of(spec)
+    state = steady.solve_steady(blade, rpm_to_rad_s(spec.rpm))
+    model = steady.modal_model(blade, state)
+    qm = steady_quadratic(blade, state.q, model,
+                          aero=aero_of(spec, model, blade, state.q, state.omega_rad_s))
+    return complex_sensitivities(
+        qm, names, list(labels), count=count,
+        derivatives=lambda p: steady_quadratic_derivatives(blade, state, qm, p))
+
+
+def _loaded_comparison(spec, name: str, labels, count: int, monkeypatch):
+    """Per mode: (label, |analytic - R(h)| / |R(h)| of ds/dp, tolerance / |R(h)|, the same
+    two of d zeta/dp)."""
+    from bladecli.model.derivatives import reference_value
+    from bladecli.solvers import aero_steady, steady
+
+    result = _loaded_sensitivities(spec, name, labels, count)
+    with monkeypatch.context() as m:
+        m.setattr(aero_steady, "PATH_STEP", aero_steady.PATH_STEP / 2.0)
+        for module in (steady, aero_steady):
+            m.setattr(module, "DIRECTION_STEP", steady.DIRECTION_STEP / 2.0)
+        halved = {e.label: e for e in _loaded_sensitivities(spec, name, labels, count).entries}
+    h = REL_STEP * abs(reference_value(spec, Parameter(name))[0])
+    solved = {k: (_eigenvalues(_changed(spec, name, k * h)),
+                  _eigenvalues(_changed(spec, name, -k * h))) for k in (1, 2, 4)}
+    out = []
+    for entry in result.entries:
+        s0 = complex(next(m.eigenvalue for m in result.modes if m.label == entry.label))
+        d, dz = {}, {}
+        for k, (up, down) in solved.items():
+            a, b = _nearest(up, s0), _nearest(down, s0)
+            d[k] = (a - b) / (2 * k * h)
+            dz[k] = (-a.real / abs(a) + b.real / abs(b)) / (2 * k * h)
+        r1, r2 = (4 * d[1] - d[2]) / 3, (4 * d[2] - d[4]) / 3
+        z1, z2 = (4 * dz[1] - dz[2]) / 3, (4 * dz[2] - dz[4]) / 3
+        other = halved[entry.label]
+        tol = (abs(r2 - r1) + 2 * EPS_STEADY * abs(s0) / h
+               + 2 * abs(entry.ds_dp - other.ds_dp) + HINGE_RTOL * abs(r1))
+        tol_z = (abs(z2 - z1) + 2 * EPS_STEADY / h
+                 + 2 * abs(entry.d_damping_ratio_dp - other.d_damping_ratio_dp)
+                 + HINGE_RTOL * abs(z1))
+        out.append((entry.label, abs(entry.ds_dp - r1) / abs(r1), tol / abs(r1),
+                    abs(entry.d_damping_ratio_dp - z1) / abs(z1), tol_z / abs(z1)))
+    return out
+
+
+@pytest.fixture(scope="module")
+def loaded_spec():
+    """The hover deck in its default, loaded steady state (coned and lagged by the air)."""
+    spec = to_spec(load_deck(DECKS / "hover-articulated.yaml"), elements=12)
+    assert spec.needs_steady_solve
+    return spec
+
+
+@pytest.mark.parametrize("name", ["chord", "lift_slope", "m", "c_rz"])
+def test_loaded_hover_derivatives_match_finite_differences(loaded_spec, name, monkeypatch):
+    for label, err, tol, err_z, tol_z in _loaded_comparison(loaded_spec, name, LABELS, 8,
+                                                            monkeypatch):
+        assert err <= tol, (label, name, err, tol)
+        assert err_z <= tol_z, (label, name, err_z, tol_z)
+        assert tol < 1e-3  # a sharp comparison (c_rz: 1.2e-4 on 1F, whose ds/dp is ~0)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["ac", "EIz", "EIy", "GJ"])
+def test_loaded_hover_derivatives_more_parameters(loaded_spec, name, monkeypatch):
+    for label, err, tol, err_z, tol_z in _loaded_comparison(loaded_spec, name, LABELS, 8,
+                                                            monkeypatch):
+        assert err <= tol, (label, name, err, tol)
+        assert err_z <= tol_z, (label, name, err_z, tol_z)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["chord", "lift_slope", "m", "EIy"])
+def test_loaded_wind_bem_derivatives_match_finite_differences(name, monkeypatch):
+    """The NREL 5MW blade in wind at rated speed (BEM induction re-solved with the state), on
+    a short mesh: 1F and 1L."""
+    spec = to_spec(load_deck(DECKS / "reference" / "nrel5mw-aero.yaml"), elements=10)
+    for label, err, tol, err_z, tol_z in _loaded_comparison(spec, name, ("1F", "1L"), 6,
+                                                            monkeypatch):
+        assert err <= tol, (label, name, err, tol)
+        assert err_z <= tol_z, (label, name, err_z, tol_z)
+
+
+def test_air_change_with_the_state_matters(loaded_spec):
+    """dq/dp with the inflow re-solved (A10) against the steady states of the changed deck:
+    the held-inflow tangent alone misses the inflow's change (measured: 2% of dq/dm)."""
+    from bladecli.model.nonlinear import NonlinearBlade
+    from bladecli.solvers import steady
+    from bladecli.solvers.aero_steady import aero_path
+
+    omega = rpm_to_rad_s(loaded_spec.rpm)
+
+    def state(spec):
+        return steady.solve_steady(NonlinearBlade.of(spec), omega).q
+
+    blade = NonlinearBlade.of(loaded_spec)
+    st = steady.solve_steady(blade, omega)
+    h = 0.13  # 1% of m
+    d = {k: (state(_changed(loaded_spec, "m", k * h)) - state(_changed(loaded_spec, "m", -k * h)))
+         / (2 * k * h) for k in (1, 2)}
+    fd = (4 * d[1] - d[2]) / 3
+    est = np.linalg.norm(d[2] - d[1])  # the truncation of d[1], 3 times (that of fd: smaller)
+    v = aero_path(blade, st, Parameter("m")).v
+    held = steady.state_derivative(blade, st, steady.parameter_blade(blade, Parameter("m")))
+    assert np.linalg.norm(v - fd) <= est + 1e-6 * np.linalg.norm(fd)
+    assert np.linalg.norm(held - fd) > 100 * np.linalg.norm(v - fd)
