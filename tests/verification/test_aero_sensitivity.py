@@ -129,7 +129,10 @@ HINGE_RTOL = 2.0e-6
 as Z K_m Z, equal to T^T K_m T only as far as K_m annihilates the rigid motions of the
 deflected blade (up to the interpolation of rotation vectors), and A12 uses that identity.
 Measured on the hover deck: d s/d chord of 2F differs from the finite differences by 8.5e-7
-of itself whatever the steps (PATH_STEP 3e-3 to 2e-2, DIRECTION_STEP halved)."""
+of itself whatever the steps (PATH_STEP 3e-3 to 2e-2, DIRECTION_STEP halved). Taken of the
+derivative or of |s| / p_ref (its unit in the normalised sensitivity), whichever is larger: a
+derivative near zero (d s/d EIz of 2F, 1.5e-4 of |s| / p_ref) has an absolute error of that
+size (measured 2e-8 of |s| / p_ref)."""
 
 
 def _loaded_sensitivities(spec, names: str, labels, count: int):
@@ -151,7 +154,7 @@ def _loaded_sensitivities(spec, names: str, labels, count: int):
 
 def _loaded_comparison(spec, name: str, labels, count: int, monkeypatch):
     """Per mode: (label, |analytic - R(h)| / |R(h)| of ds/dp, tolerance / |R(h)|, the same
-    two of d zeta/dp)."""
+    two of d zeta/dp, the tolerance of ds/dp in units of |s| / p_ref)."""
     from bladecli.model.derivatives import reference_value
     from bladecli.solvers import aero_steady, steady
 
@@ -161,7 +164,8 @@ def _loaded_comparison(spec, name: str, labels, count: int, monkeypatch):
         for module in (steady, aero_steady):
             m.setattr(module, "DIRECTION_STEP", steady.DIRECTION_STEP / 2.0)
         halved = {e.label: e for e in _loaded_sensitivities(spec, name, labels, count).entries}
-    h = REL_STEP * abs(reference_value(spec, Parameter(name))[0])
+    p_ref = abs(reference_value(spec, Parameter(name))[0])
+    h = REL_STEP * p_ref
     solved = {k: (_eigenvalues(_changed(spec, name, k * h)),
                   _eigenvalues(_changed(spec, name, -k * h))) for k in (1, 2, 4)}
     out = []
@@ -176,12 +180,14 @@ def _loaded_comparison(spec, name: str, labels, count: int, monkeypatch):
         z1, z2 = (4 * dz[1] - dz[2]) / 3, (4 * dz[2] - dz[4]) / 3
         other = halved[entry.label]
         tol = (abs(r2 - r1) + 2 * EPS_STEADY * abs(s0) / h
-               + 2 * abs(entry.ds_dp - other.ds_dp) + HINGE_RTOL * abs(r1))
+               + 2 * abs(entry.ds_dp - other.ds_dp)
+               + HINGE_RTOL * max(abs(r1), abs(s0) / p_ref))
         tol_z = (abs(z2 - z1) + 2 * EPS_STEADY / h
                  + 2 * abs(entry.d_damping_ratio_dp - other.d_damping_ratio_dp)
-                 + HINGE_RTOL * abs(z1))
+                 + HINGE_RTOL * max(abs(z1), 1.0 / p_ref))
         out.append((entry.label, abs(entry.ds_dp - r1) / abs(r1), tol / abs(r1),
-                    abs(entry.d_damping_ratio_dp - z1) / abs(z1), tol_z / abs(z1)))
+                    abs(entry.d_damping_ratio_dp - z1) / abs(z1), tol_z / abs(z1),
+                    tol * p_ref / abs(s0)))
     return out
 
 
@@ -195,18 +201,18 @@ def loaded_spec():
 
 @pytest.mark.parametrize("name", ["chord", "lift_slope", "m", "c_rz"])
 def test_loaded_hover_derivatives_match_finite_differences(loaded_spec, name, monkeypatch):
-    for label, err, tol, err_z, tol_z in _loaded_comparison(loaded_spec, name, LABELS, 8,
-                                                            monkeypatch):
+    for label, err, tol, err_z, tol_z, tol_unit in _loaded_comparison(
+            loaded_spec, name, LABELS, 8, monkeypatch):
         assert err <= tol, (label, name, err, tol)
         assert err_z <= tol_z, (label, name, err_z, tol_z)
-        assert tol < 1e-3  # a sharp comparison (c_rz: 1.2e-4 on 1F, whose ds/dp is ~0)
+        assert tol_unit < 1e-5  # a sharp comparison: 1e-5 of the normalised sensitivity
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ["ac", "EIz", "EIy", "GJ"])
 def test_loaded_hover_derivatives_more_parameters(loaded_spec, name, monkeypatch):
-    for label, err, tol, err_z, tol_z in _loaded_comparison(loaded_spec, name, LABELS, 8,
-                                                            monkeypatch):
+    for label, err, tol, err_z, tol_z, _ in _loaded_comparison(loaded_spec, name, LABELS, 8,
+                                                               monkeypatch):
         assert err <= tol, (label, name, err, tol)
         assert err_z <= tol_z, (label, name, err_z, tol_z)
 
@@ -217,8 +223,8 @@ def test_loaded_wind_bem_derivatives_match_finite_differences(name, monkeypatch)
     """The NREL 5MW blade in wind at rated speed (BEM induction re-solved with the state), on
     a short mesh: 1F and 1L."""
     spec = to_spec(load_deck(DECKS / "reference" / "nrel5mw-aero.yaml"), elements=10)
-    for label, err, tol, err_z, tol_z in _loaded_comparison(spec, name, ("1F", "1L"), 6,
-                                                            monkeypatch):
+    for label, err, tol, err_z, tol_z, _ in _loaded_comparison(spec, name, ("1F", "1L"), 6,
+                                                               monkeypatch):
         assert err <= tol, (label, name, err, tol)
         assert err_z <= tol_z, (label, name, err_z, tol_z)
 
