@@ -218,13 +218,12 @@ def _complex_sensitivity(spec: BladeSpec, params: Sequence[Parameter],
                          modes: Sequence[str | int] | None, rpm: float | None,
                          count: int, normalize: str = "mean") -> SensitivityResult:
     """`run_sensitivity` of complex modes: straight, or about the steady state."""
+    from bladecli.model.aero import aero_of
     from bladecli.model.quadratic import steady_quadratic, straight_quadratic
     from bladecli.solvers.complex_sensitivity import (
         complex_sensitivities,
         steady_quadratic_derivatives,
     )
-
-    from bladecli.model.aero import aero_of
 
     if not spec.needs_steady_solve:
         require_linear(spec, "sensitivities")

@@ -48,7 +48,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from bladecli.errors import SolverError
+from bladecli.errors import SelectionError, SolverError
 from bladecli.model.aero import AeroLoads, AeroOperator, node_weights, steady_aero
 from bladecli.model.assembly import BladeModel
 from bladecli.model.derivatives import Parameter
@@ -70,10 +70,14 @@ length of the state, and the largest relative change of the section data (module
 PATH_LEVELS = 3
 """Central differences of the path derivatives (A11): at PATH_STEP, 1/2 and 1/4 of it."""
 
-GMRES_RTOL = 1.0e-9
-"""Relative residual of the GMRES solve of (A10). Its operator is a central difference, linear
-only to its own error (~1e-10 of it): GMRES's closing check of the true residual failed at
-1e-11 on the NREL 5MW blade with BEM whose Krylov residual had reached 5e-16 in 3 steps."""
+GMRES_RTOL = 1.0e-11
+"""Relative residual the GMRES solve of (A10) aims at."""
+
+GMRES_ACCEPT = 1.0e-8
+"""Relative residual of (A10) accepted. Its operator is a central difference, linear only to
+its own error: measured on the NREL 5MW blade with BEM, a Krylov residual of 5e-16 after 3
+steps is a true residual of 9e-11 to 4e-9 (steps halved and quartered), which its own check
+refuses; 1e-8 of dq/dp is below every other error of the derivatives."""
 
 GMRES_MAXITER = 60
 """Krylov vectors of (A10) before giving up (measured: 2 in hover, where J_air has rank one;
@@ -146,6 +150,12 @@ class AeroPath:
         w2 = self.state.omega_rad_s ** 2
         blade, q = self.blade, self.state.q
         basis = blade.root_basis(q)
+        if basis.hub:
+            raise SelectionError(
+                f"sensitivities of the aeroelastic modes of {blade.spec.name!r} about its steady "
+                "state: hinges inboard of the root (the deck's hub) are not covered (their "
+                "rigid links move root DOFs the blade's tangent does not carry); use "
+                "physics.steady_state: linear for the straight blade in the air, or --no-aero")
 
         def tangents(x: np.ndarray, loads: AeroLoads) -> np.ndarray:
             frozen = frozen_blade(blade, x, loads, w2)
@@ -287,11 +297,14 @@ def aero_path(blade: NonlinearBlade, state: SteadyState, param: Parameter) -> Ae
 
     n = free.size
     op = spla.LinearOperator((n, n), matvec=corrected, dtype=float)
-    sol, info = spla.gmres(op, rhs, rtol=GMRES_RTOL, atol=0.0, restart=GMRES_MAXITER,
-                           maxiter=1)
-    if info != 0:
+    sol, _ = spla.gmres(op, rhs, rtol=GMRES_RTOL, atol=0.0, restart=GMRES_MAXITER, maxiter=1)
+    # GMRES's own closing check of the true residual fails on the operator's noise (module
+    # doc): the residual is checked here, against `GMRES_ACCEPT`
+    residual = float(np.linalg.norm(corrected(sol) - rhs)) / float(np.linalg.norm(rhs))
+    if not residual <= GMRES_ACCEPT:
         raise SolverError(
             f"the change of the steady state with {param.label!r} (A10, with the air "
-            f"re-solved) did not converge in {GMRES_MAXITER} GMRES iterations")
+            f"re-solved) did not converge: relative residual {residual:.1e} after "
+            f"{GMRES_MAXITER} GMRES iterations")
     v[free] = sol
     return AeroPath(blade, state, param, loads, weights, v)
