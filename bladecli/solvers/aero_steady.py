@@ -48,7 +48,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from bladecli.errors import SelectionError, SolverError
+from bladecli.errors import SolverError
 from bladecli.model.aero import AeroLoads, AeroOperator, node_weights, steady_aero
 from bladecli.model.assembly import BladeModel
 from bladecli.model.derivatives import Parameter
@@ -150,12 +150,6 @@ class AeroPath:
         w2 = self.state.omega_rad_s ** 2
         blade, q = self.blade, self.state.q
         basis = blade.root_basis(q)
-        if basis.hub:
-            raise SelectionError(
-                f"sensitivities of the aeroelastic modes of {blade.spec.name!r} about its steady "
-                "state: hinges inboard of the root (the deck's hub) are not covered (their "
-                "rigid links move root DOFs the blade's tangent does not carry); use "
-                "physics.steady_state: linear for the straight blade in the air, or --no-aero")
 
         def tangents(x: np.ndarray, loads: AeroLoads) -> np.ndarray:
             frozen = frozen_blade(blade, x, loads, w2)

@@ -25,6 +25,11 @@ The matrix derivatives, per parameter:
   (EIy, D45, ...) with structural damping gives the elastic operator of diag(mu) dD; about a
   steady state plus (dC/dq)[dq/dp].
 
+With aerodynamics about a steady state (the default: the blade coned and bent by its own
+loads) the state's change dq/dp carries the air re-solved with the state, and K, Ca and Ka
+change along the parameter's path (`bladecli.solvers.aero_steady`, docs/theory.md A10-A12);
+about the straight blade dCa and dKa are `bladecli.model.aero.AeroOperator.derivative`.
+
 Modal damping (``structural_damping.modal``) is defined through the normal modes, whose own
 derivatives it would need: its sensitivities are refused with a message.
 Every analytic derivative has a central-difference twin in
@@ -177,7 +182,9 @@ def quadratic_derivatives(qm: QuadraticModel, param: Parameter, omega_rad_s: flo
 
 def steady_quadratic_derivatives(blade: NonlinearBlade, state: SteadyState, qm: QuadraticModel,
                                  param: Parameter) -> QuadraticDerivatives:
-    """The matrix derivatives about a steady state, with the change of the state (module doc).
+    """The matrix derivatives about a steady state, with the change of the state (module doc);
+    with aerodynamics (``qm.aero``) also dCa and dKa, the air re-solved along the parameter's
+    path (`bladecli.solvers.aero_steady.aero_path`).
 
     Args:
         blade: the geometrically exact blade.

@@ -218,10 +218,11 @@ def test_loaded_hover_derivatives_more_parameters(loaded_spec, name, monkeypatch
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["chord", "lift_slope", "m", "EIy"])
+@pytest.mark.parametrize("name", ["chord", "lift_slope", "m"])
 def test_loaded_wind_bem_derivatives_match_finite_differences(name, monkeypatch):
     """The NREL 5MW blade in wind at rated speed (BEM induction re-solved with the state), on
-    a short mesh: 1F and 1L."""
+    a short mesh: 1F and 1L. (No stiffness: a uniform change of 1e-2 of the mean EIy is 20
+    times the tip's EIy, and the differences' own truncation estimate is then 1e-2.)"""
     spec = to_spec(load_deck(DECKS / "reference" / "nrel5mw-aero.yaml"), elements=10)
     for label, err, tol, err_z, tol_z, _ in _loaded_comparison(spec, name, ("1F", "1L"), 6,
                                                                monkeypatch):
