@@ -26,15 +26,17 @@ matrix A(q, p) of the model
 
     dA/dp = dA/dp|_q + (dA/dq)[dq/dp] = d/dt A(q + t v, p + t)|_(t=0)                  (A11)
 
-the Richardson central difference along that path (`AeroPath.along`): for K the exact tangents
-of the blade with its aerodynamic loads frozen at each state of the path (its load terms change
-with the loads there), for Ca and Ka the strips at each state of the path with the air re-solved
-(and the section data changed, an aero parameter). The step puts the largest rotation (rad) or
-displacement per blade length at `DIRECTION_STEP` and the largest relative change of the section
-data at most that; the truncation of the extrapolation is eps^4 / 480 times the fifth
-derivative, the round-off about 1e-16 / eps of the matrices (1e-9 and below, measured on the
-hover deck against finite differences of the whole pipeline,
-tests/verification/test_aero_sensitivity.py).
+the central differences along that path (`AeroPath.along`), Richardson-extrapolated twice:
+for K the exact tangents of the blade with its aerodynamic loads frozen at each state of the
+path (its load terms change with the loads there; in hinge coordinates the material part by
+A12, `AeroPath.tangent_change`), for Ca and Ka the strips at each state of the path with the
+air re-solved (and the section data changed, an aero parameter). The step (`PATH_STEP`) puts
+the largest rotation (rad) or displacement per blade length, and the largest relative change of
+the section data, at 2e-2, then 1e-2 and 5e-3: with one extrapolation at 3e-4 the round-off of
+the EA-sized tangent divided by the step was the limit (4e-5 of ds/dp of 1T on the hover
+deck), at 1e-2 the truncation for the mass (4e-4); twice extrapolated at 2e-2 both are below
+1e-6 (measured against finite differences of the whole pipeline,
+tests/verification/test_aero_sensitivity.py; docs/theory.md lists the numbers).
 """
 
 from __future__ import annotations
@@ -266,8 +268,10 @@ def aero_path(blade: NonlinearBlade, state: SteadyState, param: Parameter) -> Ae
     r_p = parameter_blade(blade, param).residual(q, w2)
     size = _data_size(loads, param, weights)
     if size > 0.0:  # df_a/dp at fixed q, the air re-solved
-        air = lambda t: air_blade(blade, changed_loads(loads, param, weights, t)).residual(  # noqa: E731
-            q, w2)
+
+        def air(t: float) -> np.ndarray:
+            return air_blade(blade, changed_loads(loads, param, weights, t)).residual(q, w2)
+
         r_p = r_p + richardson(air, DIRECTION_STEP / size)
     J = state.jacobian if state.jacobian is not None else blade.jacobian(q, w2)
     lu = spla.splu(J[free][:, free].tocsc())  # type: ignore[index]
