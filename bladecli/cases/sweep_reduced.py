@@ -126,11 +126,11 @@ class Plan:
         p = np.asarray(values, dtype=float).reshape(len(values), -1) - 1.0
         out: list[Member | None] = []
         for lo in range(0, p.shape[0], CHUNK):
-            out.extend(self._chunk(p[lo:lo + CHUNK], G, na, energy, count, size))
+            out.extend(self._chunk(p[lo:lo + CHUNK], G, na, energy, size))
         return out
 
     def _chunk(self, p: np.ndarray, G: np.ndarray, na: np.ndarray, energy: np.ndarray,
-               count: int, size: int) -> list[Member | None]:
+               size: int) -> list[Member | None]:
         fam = self.family
         batch = fam.solve(p, size)
         c, _, Mr = fam.matrices(p)
@@ -138,41 +138,59 @@ class Plan:
         C = left_apply(G, S)  # (B, count, size)
         nb = np.sum(S * left_apply(fam.Mr[0], S), axis=1)  # the nominal M weighs the MAC
         mac = np.clip(C**2 / (na[None, :, None] * nb[:, None, :]), 0.0, 1.0)
-        partner = np.argmax(mac, axis=2)  # (B, count)
-        best = np.take_along_axis(mac, partner[:, :, None], axis=2)[:, :, 0]
         total = np.sum(S * (Mr @ S), axis=1)
         kinds, J, k, _ = energy.shape
-        ES = left_apply(energy.reshape(kinds * J * k, k), S).reshape(S.shape[0], kinds, J, k, -1)
-        parts = np.einsum("bj,bqjm->bqm", c, np.sum(ES * S[:, None, None], axis=3))
+        # the member's matrices of every kind first (B kinds k^2 J), then the quadratic forms
+        Ep = (c @ np.transpose(energy, (1, 0, 2, 3)).reshape(J, -1)).reshape(-1, kinds, k, k)
+        parts = np.sum((Ep @ S[:, None]) * S[:, None], axis=2)  # (B, kinds, size)
         parts = np.clip(parts / np.where(total == 0.0, 1.0, total)[:, None, :], 0.0, None)
         dominant = np.argmax(parts, axis=1)  # (B, size), first of equal maxima as `dominant`
+        return self._accept(batch.omega2, batch.bound, batch.real, mac, dominant)
+
+    def _accept(self, lam: np.ndarray, bound: np.ndarray, real: np.ndarray, mac: np.ndarray,
+                dominant: np.ndarray) -> list[Member | None]:
+        """The checked members of a batch, the checks evaluated for all members at once.
+
+        Args:
+            lam: (B, size) reduced eigenvalues, ascending, (rad/s)^2.
+            bound: (B, size) their relative frequency bounds.
+            real: (B,) every eigenvalue of the member real and positive.
+            mac: (B, count, size) MAC of every nominal shape with every reduced mode.
+            dominant: (B, size) index in `KINDS` of every reduced mode's dominant kind.
+        """
+        size = lam.shape[1]
+        partner = np.argmax(mac, axis=2)  # (B, count)
+        best = np.take_along_axis(mac, partner[:, :, None], axis=2)[:, :, 0]
         number = np.cumsum(dominant[:, :, None] == np.arange(len(KINDS)), axis=1)
-        floor = eigen.ZERO_RTOL * abs(fam.family.sigma)
+        floor = eigen.ZERO_RTOL * abs(self.family.family.sigma)
+        top = partner.max(axis=1)  # (B,) the highest paired mode
+        rank = np.arange(size)
+        paired = rank[None, :] <= top[:, None]  # the modes up to the highest paired one
+        # those within rtol, the guard modes above within GUARD_RTOL; distinct eigenvalues up
+        # to the one above the highest paired mode; no 0 Hz mode among the paired ones
+        fine = np.where(paired, bound <= self.rtol, bound <= GUARD_RTOL)
+        apart = np.diff(lam, axis=1) > eigen.CLUSTER_RTOL * np.abs(lam[:, 1:])
+        zero = paired & (np.abs(lam) <= floor) if self.rigid_modes else np.zeros_like(paired)
+        accept = (real & (top + 1 < size) & np.all(best >= MAC_CLEAR, axis=1)
+                  & np.all(np.diff(np.sort(partner, axis=1), axis=1) > 0, axis=1)
+                  & np.all(fine, axis=1) & np.all(apart | ~paired[:, :-1], axis=1)
+                  & ~np.any(zero, axis=1))
+        hz = rad_s_to_hz(np.sqrt(np.where(accept[:, None], lam, 1.0)))
         out: list[Member | None] = []
-        for b in range(p.shape[0]):
-            picks = partner[b]
-            top = int(picks.max())
-            lam = batch.omega2[b]
-            ok = (bool(batch.real[b]) and top + 1 < size
-                  and bool(np.all(best[b] >= MAC_CLEAR))
-                  and np.unique(picks).size == picks.size
-                  and bool(np.all(batch.bound[b, :top + 1] <= self.rtol))
-                  and bool(np.all(batch.bound[b, top + 1:] <= GUARD_RTOL))
-                  and bool(np.all(np.diff(lam[:top + 2])
-                                  > eigen.CLUSTER_RTOL * np.abs(lam[1:top + 2])))
-                  and not (self.rigid_modes and np.any(np.abs(lam[:top + 1]) <= floor)))
-            if not ok:
+        for b in range(lam.shape[0]):
+            if not accept[b]:
                 out.append(None)
                 continue
-            kinds = tuple(KINDS[int(dominant[b, i])] for i in picks)
+            picks = partner[b].tolist()
+            kinds = tuple(KINDS[i] for i in dominant[b, picks].tolist())
+            counts = number[b, picks, dominant[b, picks]].tolist()
             out.append(Member(
-                index=tuple(int(i) for i in picks),
-                mac=tuple(float(x) for x in best[b]),
-                frequency_hz=tuple(rad_s_to_hz(float(np.sqrt(lam[i]))) for i in picks),
+                index=tuple(picks),
+                mac=tuple(best[b].tolist()),
+                frequency_hz=tuple(hz[b, picks].tolist()),
                 kinds=kinds,
-                labels=tuple(f"{int(number[b, i, dominant[b, i]])}{KIND_LETTER[k]}"
-                             for i, k in zip(picks, kinds, strict=True)),
-                bound=tuple(float(batch.bound[b, i]) for i in picks)))
+                labels=tuple(f"{n}{KIND_LETTER[k]}" for n, k in zip(counts, kinds, strict=True)),
+                bound=tuple(bound[b, picks].tolist())))
         return out
 
 

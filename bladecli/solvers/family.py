@@ -191,27 +191,41 @@ class ReducedFamily:
         sigma = self.family.sigma
         c = np.hstack([np.ones((p.shape[0], 1)), p])
         Bp, Cp = combine(c, self.Br), combine(c, self.Cr)
-        nu, S = np.linalg.eig(np.linalg.solve(Bp, Cp))
-        Tall = np.linalg.inv(S)  # rows z: z^T Bp^-1 Cp = nu z^T
-        order = np.argsort(-nu.real, axis=1, kind="stable")[:, :size]
-        nu = np.take_along_axis(nu, order, axis=1)
-        S = np.take_along_axis(S, order[:, None, :], axis=2)
-        Z = np.take_along_axis(Tall, order[:, :, None], axis=1)  # (B, size, k)
+        nu_all, Sall = np.linalg.eig(np.linalg.solve(Bp, Cp))
+        order = np.argsort(-nu_all.real, axis=1, kind="stable")[:, :size]
+        nu = np.take_along_axis(nu_all, order, axis=1)
+        S = np.take_along_axis(Sall, order[:, None, :], axis=2)
+        # left vectors of the pencil (C, B): t^T C = nu t^T B with t = Bp^-T z, z the rows of
+        # Sall^-1 (z^T Bp^-1 Cp = nu z^T), so t = (Bp Sall)^-T e_m: one solve for the chosen
+        # columns, no inverse of Sall. In real arithmetic: a complex pair's columns v, conj(v)
+        # replaced by Re v, Im v is Sall times a matrix that is the identity on the real
+        # columns, which leaves their rows of the inverse as they are
+        Sr = np.where(nu_all.imag[:, None, :] < 0.0, Sall.imag, Sall.real)
+        pick = np.zeros((p.shape[0], Sall.shape[1], size))
+        np.put_along_axis(pick, order[:, None, :], 1.0, axis=1)
+        T = np.linalg.solve(np.transpose(Bp @ Sr, (0, 2, 1)), pick)
         real = np.all((np.abs(nu.imag) <= IMAG_RTOL * np.abs(nu)) & (nu.real > 0.0), axis=1)
-        nu, S, Z = nu.real, S.real, Z.real
+        nu, S = nu.real, S.real
         S = S / np.linalg.norm(S, axis=1)[:, None, :]
-        # left vectors of the pencil (C, B): t = Bp^-T z, t^T C = nu t^T B
-        T = np.linalg.solve(np.transpose(Bp, (0, 2, 1)), np.transpose(Z, (0, 2, 1)))
         T = T / np.linalg.norm(T, axis=1)[:, None, :]
         kappa = 1.0 / np.maximum(np.abs(np.sum(T * (Bp @ S), axis=1)), 1e-300)
         with np.errstate(divide="ignore"):
             lam = sigma + 1.0 / np.where(nu > 0.0, nu, np.inf)
-        # stacked coefficients of g = P^{-1} r: [s, p_i s, -(lam - sigma) c_j s]
-        shifted = lam - sigma
-        blocks = [S, *(p[:, i, None, None] * S for i in range(p.shape[1])),
-                  *(-(shifted[:, None, :]) * c[:, j, None, None] * S for j in self.mass_terms)]
-        W = np.concatenate(blocks, axis=1)
-        g = np.linalg.norm(left_apply(self.R, W), axis=1)
+        # g = P^{-1} r = [Q, D_i, E_j] w with the stacked coefficients w = [s, p_i s,
+        # -(lam - sigma) c_j s], so R w = sum over blocks of R's block column times its
+        # coefficient times s; R is upper triangular, block column b has no entries below row
+        # (b + 1) k. In the layout (k, B size) every block is one matrix product.
+        B, k, m = S.shape
+        St = np.transpose(S, (1, 0, 2)).reshape(k, B * m)
+        shifted = (lam - sigma).reshape(B * m)
+        coefs = [None, *(np.repeat(p[:, i], m) for i in range(p.shape[1])),
+                 *(-shifted * np.repeat(c[:, j], m) for j in self.mass_terms)]
+        Rw = np.zeros((self.R.shape[0], B * m))
+        for b, coef in enumerate(coefs):
+            rows = min((b + 1) * k, self.R.shape[0])
+            part = self.R[:rows, b * k:(b + 1) * k] @ St
+            Rw[:rows] += part if coef is None else part * coef
+        g = np.linalg.norm(Rw, axis=0).reshape(B, m)
         # C s - nu B s = -nu g: |dnu| <= kappa nu ||g|| (first order)
         bound = frequency_bound(np.where(nu > 0.0, nu, 1.0), kappa * np.abs(nu) * g, sigma)
         bound = np.where(real[:, None] & (nu > 0.0), bound, np.inf)
