@@ -135,12 +135,15 @@ class Batch:
         bound: (B, b) first-order bound on the relative frequency error (inf where the
             eigenvalue is not real and positive).
         real: (B,) every one of the b eigenvalues real to `IMAG_RTOL` and positive.
+        t: (B, k, b) the left eigenvectors of the small pencil (C, B), t^T C = nu t^T B,
+            unit 2-norm (meaningful where ``real``).
     """
 
     omega2: np.ndarray
     s: np.ndarray
     bound: np.ndarray
     real: np.ndarray
+    t: np.ndarray
 
 
 class ReducedFamily:
@@ -229,7 +232,7 @@ class ReducedFamily:
         # C s - nu B s = -nu g: |dnu| <= kappa nu ||g|| (first order)
         bound = frequency_bound(np.where(nu > 0.0, nu, 1.0), kappa * np.abs(nu) * g, sigma)
         bound = np.where(real[:, None] & (nu > 0.0), bound, np.inf)
-        return Batch(omega2=lam, s=S, bound=bound, real=real)
+        return Batch(omega2=lam, s=S, bound=bound, real=real, t=T)
 
     def energy(self, masks: Sequence[np.ndarray]) -> np.ndarray:
         """(kinds, J, k, k) the matrices Q^T diag(mask) M_j Q of the kinetic-energy fractions

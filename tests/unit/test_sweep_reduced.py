@@ -12,7 +12,13 @@ import pytest
 
 from bladecli.cases import sweep_reduced
 from bladecli.cases.sweep import build_reference, run_sweep
-from bladecli.cases.variants import build_variants, nominal_deck, parse_scatter, parse_vary
+from bladecli.cases.variants import (
+    build_variants,
+    nominal_deck,
+    parse_scatter,
+    parse_vary,
+    samples,
+)
 from bladecli.deck import deck_sha256, load_deck
 from bladecli.deck.convert import to_spec
 from bladecli.errors import UsageError
@@ -95,6 +101,50 @@ def test_a_family_that_leaves_the_basis_is_caught_by_the_residual_check() -> Non
         exact = _full(deck, settings, value)
         f = np.sqrt(exact) / (2.0 * math.pi)
         np.testing.assert_allclose(member.frequency_hz, f[list(member.index)], rtol=MATCH_RTOL)
+
+
+def test_left_vectors_and_residual_norm_of_the_batched_solve() -> None:
+    """The left vectors come from one real solve per member (no inverse of the eigenvector
+    matrix; a complex pair among the other eigenvalues replaced by its real and imaginary
+    parts) and the residual norm ||R w|| is taken block column by block column of the
+    triangular R. Checked against independent recomputations on members with complex pairs
+    in their small problems: t^T C = nu t^T B to round-off, and the bound equal to the one
+    recomputed from the dense product R w and kappa = 1/|t^T B s|."""
+    from bladecli.solvers.family import combine
+    from bladecli.solvers.reduced import frequency_bound
+
+    deck = load_deck(TABLE1)
+    settings, values = samples(deck, parse_scatter("EIy=5%,m=2%,GJ=5%"), 40, 3)
+    plan = sweep_reduced.plan(deck, settings, values, 10, ELEMENTS, str(TABLE1))
+    assert plan is not None
+    fam = plan.family
+    p = np.asarray(values) - 1.0
+    batch = fam.solve(p, 14)
+    c = np.hstack([np.ones((p.shape[0], 1)), p])
+    Bp, Cp = combine(c, fam.Br), combine(c, fam.Cr)
+    every = np.linalg.eigvals(np.linalg.solve(Bp, Cp))
+    assert np.any(np.abs(every.imag) > 1e-6 * np.abs(every))  # the real-arithmetic case occurs
+    assert np.all(batch.real)
+    nu = 1.0 / (batch.omega2 - fam.family.sigma)
+    S, T = batch.s, batch.t
+    for b in np.flatnonzero(batch.real):
+        left = Cp[b].T @ T[b] - nu[b] * (Bp[b].T @ T[b])
+        # round-off of the products: k eps times the size of the terms
+        scale = np.linalg.norm(Cp[b]) + nu[b] * np.linalg.norm(Bp[b])
+        assert np.all(np.linalg.norm(left, axis=0) <= 100 * S.shape[1] * 2.2e-16 * scale)
+    lam = batch.omega2
+    W = np.concatenate([S, *(p[:, i, None, None] * S for i in range(p.shape[1])),
+                        *(-(lam - fam.family.sigma)[:, None, :] * c[:, j, None, None] * S
+                          for j in fam.mass_terms)], axis=1)
+    g = np.linalg.norm(np.einsum("ij,bjm->bim", fam.R, W), axis=1)
+    kappa = 1.0 / np.abs(np.sum(T * (Bp @ S), axis=1))
+    expected = frequency_bound(nu, kappa * nu * g, fam.family.sigma)
+    ok = batch.real[:, None] & np.isfinite(batch.bound)
+    # the two sums of the same products differ by their round-off, L eps || |R| |w| ||,
+    # mapped to the bound by its derivative in g, kappa nu / (nu^2 lambda) / 2
+    size = np.linalg.norm(np.einsum("ij,bjm->bim", np.abs(fam.R), np.abs(W)), axis=1)
+    slack = W.shape[1] * 2.2e-16 * size * kappa / (nu * lam)
+    assert np.all(np.abs(batch.bound - expected)[ok] <= 2 * slack[ok] + 1e-12 * expected[ok])
 
 
 @pytest.mark.parametrize("step", [0.5, 2.0])
