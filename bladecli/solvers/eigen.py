@@ -603,10 +603,37 @@ def _refine(
                 if not thorough and (abs(dl) <= 1e-12 * scale or (
                         rate < 0.5 and abs(dl) * rate / (1.0 - rate) <= 1e-13 * scale)):
                     break
-            if ok and abs(lj - lam_out[j]) <= 1e-4 * max(abs(lam_out[j]), 1e-300):
+            if ok and _same_pair(lam, j, lj, Q[:, col], x, M):
                 lam_out[j] = lj
                 X_out[:, j] = x
     return lam_out, X_out
+
+
+POLISH_WINDOW = 1.0e-4
+"""A polished eigenvalue within this (relative) of its start is taken as the same pair."""
+
+POLISH_MAC = 0.99
+"""Beyond `POLISH_WINDOW`, a polished pair is the same pair if its vector keeps this MAC with
+the start and its eigenvalue moved by less than half the distance to the neighbouring ones.
+Why: the unpolished eigenvalues of a finely meshed stiff blade are further off than the window
+(issue 22: shear-rigid cantilever, 1000 elements, 1F 1.2e-4 off in omega^2 with the shift of
+`_shift_of`, 2.8e-5 with a shift 1000 times smaller), and the polish was then discarded."""
+
+
+def _same_pair(lam: np.ndarray, j: int, polished: float, start: np.ndarray, x: np.ndarray,
+               M: sp.spmatrix) -> bool:
+    """Whether the polish of pair j (start ``lam[j]``, vector ``start``) to (``polished``,
+    ``x``) stayed on its own eigenpair rather than running off to another one."""
+    move = abs(polished - lam[j])
+    if move <= POLISH_WINDOW * max(abs(lam[j]), 1e-300):
+        return True
+    others = np.abs(np.delete(lam, j) - lam[j])
+    if others.size and move >= 0.5 * float(others.min()):
+        return False
+    Ms = M @ start
+    with np.errstate(over="ignore", invalid="ignore"):
+        mac = float(Ms @ x) ** 2 / (float(Ms @ start) * float(x @ (M @ x)))
+    return bool(np.isfinite(mac) and mac >= POLISH_MAC)
 
 
 def refine_pairs(
