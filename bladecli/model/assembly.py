@@ -444,6 +444,12 @@ class BladeModel:
             coordinates are the independent ones, ``free`` their DOFs, and the operators of
             `congruence` and `material` are assembled on the unconstrained free DOFs
             (`carrier`).
+        K0_low, K2_low: with rigid strains, what rounding the congruences T^T K0 T and
+            T^T K2 T to double left out (`StrainConstraints.reduce_split`); the eigen-solver's
+            polish takes its residuals from K0 + K0_low + Omega^2 (K2 + K2_low) in extended
+            precision. None elsewhere. A copy of the model with other K0, K2
+            (``dataclasses.replace``) keeps them: they are below eps |K|, so a stale low part
+            costs at most the accuracy of storing K in double.
     """
 
     spec: BladeSpec
@@ -455,6 +461,8 @@ class BladeModel:
     tension: np.ndarray
     body_arrays: BodyArrays
     basis: RootBasis | StrainConstraints | None = None
+    K0_low: sp.csr_matrix | None = None
+    K2_low: sp.csr_matrix | None = None
 
     @cached_property
     def pattern(self) -> Pattern:
@@ -767,9 +775,11 @@ def constrain(model: BladeModel) -> BladeModel:
     mesh = model.mesh
     c = strain_constraints(model.spec, mesh.x, mesh.span, mesh.connectivity, model.free,
                            model.basis)
-    return BladeModel(spec=model.spec, mesh=mesh, M=c.reduce(model.M), K0=c.reduce(model.K0),
-                      K2=c.reduce(model.K2), free=model.free[c.keep], tension=model.tension,
-                      body_arrays=model.body_arrays, basis=c)
+    K0, K0_low = c.reduce_split(model.K0)
+    K2, K2_low = c.reduce_split(model.K2)
+    return BladeModel(spec=model.spec, mesh=mesh, M=c.reduce(model.M), K0=K0, K2=K2,
+                      free=model.free[c.keep], tension=model.tension,
+                      body_arrays=model.body_arrays, basis=c, K0_low=K0_low, K2_low=K2_low)
 
 
 # products of values near the ends of the floating-point range overflow: _check_finite reports

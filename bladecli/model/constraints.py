@@ -119,11 +119,14 @@ class StrainConstraints:
         return np.searchsorted(self.keep, self.hinges.root)
 
     def reduce(self, A: sp.spmatrix) -> sp.csr_matrix:
-        """T^T A T of an operator already in the coordinates q."""
-        out = (self.T.T @ sp.csr_matrix(A) @ self.T).tocsr()
-        out.sum_duplicates()
-        out.sort_indices()
-        return out
+        """T^T A T of an operator already in the coordinates q, every entry summed in extended
+        precision and rounded once (`extended_congruence`)."""
+        return extended_congruence(self.T, A)[0]
+
+    def reduce_split(self, A: sp.spmatrix) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+        """T^T A T as a double part and the rest of its extended-precision sum, on the same
+        pattern (`extended_congruence`)."""
+        return extended_congruence(self.T, A)
 
     def congruence(self, A: sp.spmatrix) -> sp.csr_matrix:
         """An inertia- or stress-sized operator on the nodal free DOFs in the coordinates y:
@@ -149,6 +152,66 @@ class StrainConstraints:
             return x
         N = self.hinges.N[self.keep][:, self.keep]
         return x - _product(N, x)
+
+
+def extended_congruence(T: sp.spmatrix, A: sp.spmatrix) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+    """T^T A T of T (n, k) and A (n, n), every product and partial sum in np.longdouble: the
+    sum rounded to double, and what that rounding left out (the low part), as two (k, k) CSR
+    on one pattern (hi + lo is the extended sum to about eps^2).
+
+    Why: the shear constraints write a mid node's DOFs in terms of its element's end nodes
+    with factors of order 1 / l_e, so the reduced stiffness's entries (EI / l_e^3) are sums of
+    terms far larger than themselves that cancel. Summed in double, their rounding is not the
+    eps |entry| that `bladecli.solvers.roundoff` bounds: measured on a shear-rigid cantilever
+    (EI / m L^4 = 26 / s^2), 1F 9.5e-4 off at 2000 elements against a bound of 6.7e-4, while
+    the Rayleigh quotient of the unconstrained operators at T x, in extended precision, was
+    within 2e-8 of the closed form (issue 22). Summed in extended precision and rounded once,
+    every entry carries the single rounding the bound assumes, and the low part lets the
+    eigen-solver's polish take its residuals from the extended sum itself
+    (`bladecli.model.assembly.BladeModel.K0_low`): in double the reduced entries themselves are
+    too coarse at 2000 elements (their rounding alone moved 1F by 9.5e-4, measured)."""
+    Tc = sp.csr_matrix(T)
+    Ac = sp.coo_matrix(A)
+    Ac.sum_duplicates()
+    k = Tc.shape[1]
+    # B = A T: every entry (r, l, a) of A times every entry (l, j, t) of T's row l
+    B_rows, B_cols, B_vals = _expand(Ac.row, Ac.col, Ac.data.astype(np.longdouble), Tc)
+    B_rows, B_cols, B_vals = _summed(B_rows, B_cols, B_vals, k)
+    # T^T B: every entry (r, j, b) of B times every entry (r, i, t) of T's row r, at (i, j)
+    R_cols, R_rows, R_vals = _expand(B_cols, B_rows, B_vals, Tc)
+    R_rows, R_cols, R_vals = _summed(R_rows, R_cols, R_vals, k)
+    keep = R_vals != 0  # terms that cancel exactly leave no entry
+    R_rows, R_cols, R_vals = R_rows[keep], R_cols[keep], R_vals[keep]
+    hi = R_vals.astype(float)
+    lo = (R_vals - hi.astype(np.longdouble)).astype(float)
+    # one pattern for both (entries sorted by row, then column: canonical CSR)
+    return (sp.csr_matrix((hi, (R_rows, R_cols)), shape=(k, k)),
+            sp.csr_matrix((lo, (R_rows, R_cols)), shape=(k, k)))
+
+
+def _expand(rows: np.ndarray, inner: np.ndarray, vals: np.ndarray, T: sp.csr_matrix
+            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The terms vals * T[inner, j] of every entry (rows, inner) and every entry j of T's row
+    ``inner``: (rows, j, products), the products in extended precision."""
+    counts = np.diff(T.indptr)[inner]
+    start = np.repeat(T.indptr[inner], counts)
+    offset = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
+    pos = start + offset
+    return (np.repeat(rows, counts), T.indices[pos],
+            np.repeat(vals, counts) * T.data[pos].astype(np.longdouble))
+
+
+def _summed(rows: np.ndarray, cols: np.ndarray, vals: np.ndarray, width: int
+            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Duplicate (row, col) terms summed in extended precision (sorted by row, then col)."""
+    if vals.size == 0:
+        return rows, cols, vals
+    key = rows.astype(np.int64) * width + cols
+    order = np.argsort(key, kind="stable")
+    key = key[order]
+    first = np.flatnonzero(np.concatenate(([True], key[1:] != key[:-1])))
+    sums = np.add.reduceat(vals[order], first)
+    return key[first] // width, key[first] % width, sums
 
 
 def _product(A: sp.spmatrix, x: np.ndarray) -> np.ndarray:

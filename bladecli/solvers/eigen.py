@@ -494,6 +494,35 @@ class ExtendedMatrix:
         return out
 
 
+class ExtendedSum:
+    """sum_p c_p A_p as an operator whose products with a vector are accumulated in
+    np.longdouble (`ExtendedMatrix` per term): a stiffness whose extended-precision parts are
+    kept apart, K0 + K0_low + Omega^2 (K2 + K2_low) (`BladeModel.K0_low`)."""
+
+    def __init__(self, terms: Sequence[tuple[float, sp.spmatrix]]) -> None:
+        self.terms = [(np.longdouble(c), ExtendedMatrix(A)) for c, A in terms]
+        self.shape = self.terms[0][1].shape
+
+    def __matmul__(self, x: np.ndarray) -> np.ndarray:
+        """sum_p c_p (A_p x), accumulated in np.longdouble."""
+        out = np.zeros((self.shape[0], *x.shape[1:]), dtype=np.longdouble)
+        for c, A in self.terms:
+            out += c * (A @ x)
+        return out
+
+
+def _extended_stiffness(model: BladeModel, omega_rad_s: float, transpose: bool = False
+                        ) -> ExtendedSum | None:
+    """K(Omega) with the low parts of rigid strains' congruences (`BladeModel.K0_low`), for the
+    polish's residuals; None for a model without them (the polish then rounds K to double)."""
+    if model.K0_low is None or model.K2_low is None:
+        return None
+    w2 = omega_rad_s**2
+    parts = (model.K0, model.K0_low, model.K2, model.K2_low)
+    return ExtendedSum([(c, A.T.tocsr() if transpose else A)
+                        for c, A in zip((1.0, 1.0, w2, w2), parts, strict=True)])
+
+
 def _pattern_of(K: sp.spmatrix, M: sp.spmatrix) -> tuple[Pattern, np.ndarray]:
     """A pattern of K and M with K's values on it (for callers that pass matrices)."""
     pattern = Pattern.of(K, sp.csr_matrix(K.shape), M)
@@ -513,8 +542,13 @@ def _refine(
     iterations: int,
     groups: list[np.ndarray] | None = None,
     thorough: bool | None = None,
+    Ke: ExtendedMatrix | ExtendedSum | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """`refine_pairs` on a pattern (K's values ``kvals`` on it, M's in ``pattern.m``).
+
+    ``Ke``: the stiffness of the residuals, default K in extended precision; a rigid-strain
+    model's extended congruence (`_extended_stiffness`), so that the polished pair is that of
+    the stiffness before its rounding to double (the LU stays that of ``kvals``).
 
     ``thorough`` (default: up to `DENSE_MAX_DOF` DOFs) takes every chord step until the update
     vanishes; otherwise the iteration stops once the eigenvalue has converged.
@@ -529,7 +563,8 @@ def _refine(
     # K x needs extended precision: its stiff entries cancel in a bending mode's residual. M x
     # has no such cancellation: lam M x in double is as accurate as the eigenvalue needs, and
     # large models take it so; small ones in extended precision too (smooth eigenvectors)
-    Ke = ExtendedMatrix(K)
+    if Ke is None:
+        Ke = ExtendedMatrix(K)
     Me = ExtendedMatrix(M) if thorough else M
     lam_out = lam.astype(float).copy()
     X_out = X.astype(float).copy()
@@ -1025,12 +1060,13 @@ def solve(
         if todo.size:
             assert K is not None
             lam_r, Xr[:, todo] = _refine(pattern, kvals, K, M, lam[todo], Xr[:, todo], 4,
-                                         groups)
+                                         groups, Ke=_extended_stiffness(model, omega_rad_s))
             if Yr is not None:
                 Kt = K.T.tocsr()
                 pt, kt = _pattern_of(Kt, M)
                 simple = [g for g in groups if g.size == 1]
-                _, Yr[:, todo] = _refine(pt, kt, Kt, M, lam[todo], Yr[:, todo], 4, simple)
+                _, Yr[:, todo] = _refine(pt, kt, Kt, M, lam[todo], Yr[:, todo], 4, simple,
+                                         Ke=_extended_stiffness(model, omega_rad_s, True))
             lam[todo] = lam_r
     # a mode at the edge of a mechanism (a cantilever with GJ = 1e-300: torsion at ~0 Hz,
     # refined by Newton on a nearly singular K - lam M) can come out with entries near the
