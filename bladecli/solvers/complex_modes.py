@@ -234,11 +234,14 @@ class _Problem:
     """K, B (sparse part), M and the low-rank modal damping U V^T at one rotor speed."""
 
     def __init__(self, pattern: Pattern, U: np.ndarray | None, V: np.ndarray | None,
-                 dense: bool, rigid: bool = True, mu_max: float = 0.0) -> None:
+                 dense: bool, rigid: bool = True, mu_max: float = 0.0,
+                 K_ext: eigen.ExtendedSum | None = None) -> None:
         """Args: pattern: K (``k0``), B (``k2``) and M (``m``) on one pattern; rigid: whether
         the blade can have rigid (s = 0) modes (`bladecli.solvers.eigen.may_have_rigid_modes`:
         a cantilever cannot, and its lowest modes are never snapped to 0); mu_max: the
-        largest stiffness-proportional damping coefficient in B, s (`residual`)."""
+        largest stiffness-proportional damping coefficient in B, s (`residual`); K_ext: K for
+        the residual in extended precision with the low parts of rigid strains'
+        congruences (`eigen._extended_stiffness`), or None (K itself)."""
         self.pattern = pattern
         self.rigid = rigid
         self.mu_max = mu_max
@@ -246,7 +249,9 @@ class _Problem:
         self.U, self.V = U, V
         self.n = pattern.n
         self.dense = dense
-        self._ext: tuple[ExtendedMatrix, ExtendedMatrix, ExtendedMatrix] | None = None
+        self._ext: tuple[ExtendedMatrix | eigen.ExtendedSum, ExtendedMatrix | None,
+                         ExtendedMatrix | None] | None = None
+        self._K_ext = K_ext
 
     def values(self, s: complex) -> np.ndarray:
         """Q(s) (sparse part) on the pattern."""
@@ -322,7 +327,8 @@ class _Problem:
         """
         if self._ext is None:
             small = self.n <= DENSE_MAX_DOF
-            self._ext = (ExtendedMatrix(self.K), ExtendedMatrix(self.B) if small else None,
+            self._ext = (ExtendedMatrix(self.K) if self._K_ext is None else self._K_ext,
+                         ExtendedMatrix(self.B) if small else None,
                          ExtendedMatrix(self.M) if small else None)
         Ke, Be, Me = self._ext
         if Me is None:
@@ -425,7 +431,10 @@ def problem_at(qm: QuadraticModel, omega_rad_s: float, modal_count: int,
     U, V = _modal_factors(qm, omega_rad_s, modal_count)
     dense = method == "dense" or (method == "auto" and model.n_dof <= DENSE_MAX_DOF)
     mu_max = max((abs(m) for m in model.spec.damping_mu or ()), default=0.0)
-    return _Problem(at_speed, U, V, dense, eigen.may_have_rigid_modes(model.spec), mu_max)
+    # a rigid-strain model's residuals from its extended congruences (not with the air's Ka)
+    K_ext = eigen._extended_stiffness(model, w) if qm.aero is None else None
+    return _Problem(at_speed, U, V, dense, eigen.may_have_rigid_modes(model.spec), mu_max,
+                    K_ext)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -674,6 +683,15 @@ def _separate_clusters(qm: QuadraticModel, s: np.ndarray, X: np.ndarray
     return s, X, clustered
 
 
+def _kept(x0: np.ndarray, x: np.ndarray) -> bool:
+    """Whether a polished vector is still the start's mode: MAC |x0^H x|^2 / (|x0|^2 |x|^2) at
+    least `eigen.POLISH_MAC` (a pair polished beyond `eigen.POLISH_WINDOW`, as a stiff blade's
+    unpolished modes are: `eigen._same_pair`)."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        mac = abs(np.vdot(x0, x)) ** 2 / (np.vdot(x0, x0).real * np.vdot(x, x).real)
+    return bool(np.isfinite(mac) and mac >= eigen.POLISH_MAC)
+
+
 def _refine(prob: _Problem, s0: complex, x0: np.ndarray, left: bool, iterations: int = 4
             ) -> tuple[complex, np.ndarray, np.ndarray | None]:
     """Newton (chord) polish of one pair on Q(s) x = 0, x0^H x = 1, and its left vector.
@@ -725,8 +743,8 @@ def _refine(prob: _Problem, s0: complex, x0: np.ndarray, left: bool, iterations:
             continue
         if abs(ds) * CONTRACTION_BOUND <= TARGET_RTOL * scale or (it > 0 and rate >= 0.5):
             break
-    if abs(s - s0) > 1e-4 * max(abs(s0), 1e-300):  # ran off to another eigenvalue
-        s, x = complex(s0), x0
+    if abs(s - s0) > eigen.POLISH_WINDOW * max(abs(s0), 1e-300) and not _kept(x0, x):
+        s, x = complex(s0), x0  # ran off to another eigenvalue
     y = None
     if left:
         # inverse iteration with the transposed LU: Q(s0) is within the ARPACK tolerance of

@@ -31,6 +31,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
+from bladecli.cases.accuracy import solve_with_estimate
 from bladecli.model.assembly import assemble
 from bladecli.model.quadratic import straight_quadratic
 from bladecli.model.spec import RIGID, uniform_spec
@@ -128,3 +129,28 @@ def test_inextensible_stiff_hinged_blade_converges(n: int, coriolis: bool, GA) -
     wb, wz = np.sqrt((KB + W**2 * I) / I), np.sqrt(KZ / I)
     assert abs(r.by_label("1F").omega_rad_s / wb - 1.0) <= tol
     assert abs(r.by_label("1L").omega_rad_s / wz - 1.0) <= tol
+
+
+@pytest.mark.parametrize("n", [1000, 2000])
+@pytest.mark.parametrize("EI", [2.0e4, 2.0e7], ids=["EI2e4", "EI2e7"])
+def test_rigid_cantilever_bound_holds_and_no_floor_at_fine_meshes(EI: float, n: int) -> None:
+    """EA, GAy, GAz rigid, uniform cantilever (and one 1000 times stiffer in bending and
+    torsion) at 1000 and 2000 elements: 1F's error against the Euler-Bernoulli closed form is
+    at most its `error_bound`, and it is the O(h^2) error of the coarse meshes, -9.1e-4 (10 /
+    n)^2 (`test_rigid_cantilever_converges_as_h2_to_500_elements`), within 1e-6.
+
+    Before (issue 22): 1F was -6.2e-5 off at 1000 elements (above its 6.0e-5 bound: the polish
+    of the shift-invert value, 1.2e-4 off in omega^2, was discarded by its 1e-4 window) and
+    +9.5e-4 at 2000 (above 6.7e-4: the rounding of the reduced stiffness T^T K T to double,
+    whose entries cancel in a bending mode). The polish now keeps a pair whose vector stays
+    (MAC >= 0.99) and takes its residuals from the extended-precision congruence (measured
+    after: -9.2e-8 at 1000, +4.5e-7 / -1.3e-8 at 2000)."""
+    L, m = 4.0, 3.0
+    spec = uniform_spec(length=L, m=m, EIy=EI, EIz=4.0 * EI, GJ=5.0 * EI, EA=RIGID, GA=RIGID,
+                        Jx=1e-8, Jy=0.0, Jz=0.0, elements=n)
+    result, _ = solve_with_estimate(spec, 0.0, 3)
+    j = next(i for i, mode in enumerate(result.modes) if mode.label == "1F")
+    exact = BETA1_L**2 * np.sqrt(EI / (m * L**4))
+    e = result.modes[j].omega_rad_s / exact - 1.0
+    assert abs(e) <= result.accuracy.error_bound[j], (e, result.accuracy.error_bound[j])
+    assert abs(e - (-9.1e-4 * (10.0 / n) ** 2)) <= 1e-6, e
