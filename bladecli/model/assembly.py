@@ -668,6 +668,20 @@ class _Scatter:
         return sp.csr_matrix((data, self.indices.copy(), self.indptr.copy()),
                              shape=(self.n, self.n))
 
+    def matrix_split(self, values: np.ndarray) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+        """`matrix` (the same double sums) and what their rounding left out: the low part,
+        (the sums in np.longdouble) - (the double sums), on the same pattern
+        (`BladeModel.K0_low`)."""
+        hi = self.matrix(values)
+        order = np.argsort(self.slot, kind="stable")
+        starts = np.flatnonzero(np.r_[True, np.diff(self.slot[order]) != 0])
+        with np.errstate(over="ignore", invalid="ignore"):
+            sums = np.add.reduceat(values[self.keep][order].astype(np.longdouble), starts)
+            low = (sums - hi.data.astype(np.longdouble)).astype(float)
+        low[~np.isfinite(low)] = 0.0  # an overflowing entry: reported by _check_finite
+        return hi, sp.csr_matrix((low, self.indices.copy(), self.indptr.copy()),
+                                 shape=(self.n, self.n))
+
 
 @dataclass(frozen=True)
 class _Layout:
@@ -775,8 +789,8 @@ def constrain(model: BladeModel) -> BladeModel:
     mesh = model.mesh
     c = strain_constraints(model.spec, mesh.x, mesh.span, mesh.connectivity, model.free,
                            model.basis)
-    K0, K0_low = c.reduce_split(model.K0)
-    K2, K2_low = c.reduce_split(model.K2)
+    K0, K0_low = c.reduce_split(model.K0, model.K0_low)
+    K2, K2_low = c.reduce_split(model.K2, model.K2_low)
     return BladeModel(spec=model.spec, mesh=mesh, M=c.reduce(model.M), K0=K0, K2=K2,
                       free=model.free[c.keep], tension=model.tension,
                       body_arrays=model.body_arrays, basis=c, K0_low=K0_low, K2_low=K2_low)
@@ -834,11 +848,13 @@ def assemble_unconstrained(
     k2 = np.concatenate([Kp.ravel(), Kc.ravel(), np.zeros(NDOF)])
     M = layout.m.matrix(Mb.ravel())
     if basis.identity:
-        K0 = layout.k.matrix(k0)
-        K2 = layout.k.matrix(k2)
+        # the node sums of the element blocks, and what their rounding left out (the
+        # eigen-solver's polish takes its residuals from both: BladeModel.K0_low)
+        K0, K0_low = layout.k.matrix_split(k0)
+        K2, K2_low = layout.k.matrix_split(k2)
         _check_finite(spec, K0, K2, M)
         model = BladeModel(spec=spec, mesh=mesh, M=M, K0=K0, K2=K2, free=free, tension=T2,
-                           body_arrays=bodies)
+                           body_arrays=bodies, K0_low=K0_low, K2_low=K2_low)
         # the cached `BladeModel.pattern`, from the mesh's layout instead of a search of the
         # matrices (a copy by dataclasses.replace computes its own)
         model.__dict__["pattern"] = layout.pattern(K0, K2, M)

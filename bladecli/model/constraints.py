@@ -123,10 +123,11 @@ class StrainConstraints:
         precision and rounded once (`extended_congruence`)."""
         return extended_congruence(self.T, A)[0]
 
-    def reduce_split(self, A: sp.spmatrix) -> tuple[sp.csr_matrix, sp.csr_matrix]:
-        """T^T A T as a double part and the rest of its extended-precision sum, on the same
-        pattern (`extended_congruence`)."""
-        return extended_congruence(self.T, A)
+    def reduce_split(self, A: sp.spmatrix, A_low: sp.spmatrix | None = None
+                     ) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+        """T^T (A + A_low) T as a double part and the rest of its extended-precision sum, on
+        the same pattern (`extended_congruence`; ``A_low``: the low part of A's own sums)."""
+        return extended_congruence(self.T, A, A_low)
 
     def congruence(self, A: sp.spmatrix) -> sp.csr_matrix:
         """An inertia- or stress-sized operator on the nodal free DOFs in the coordinates y:
@@ -154,7 +155,8 @@ class StrainConstraints:
         return x - _product(N, x)
 
 
-def extended_congruence(T: sp.spmatrix, A: sp.spmatrix) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+def extended_congruence(T: sp.spmatrix, A: sp.spmatrix, A_low: sp.spmatrix | None = None
+                        ) -> tuple[sp.csr_matrix, sp.csr_matrix]:
     """T^T A T of T (n, k) and A (n, n), every product and partial sum in np.longdouble: the
     sum rounded to double, and what that rounding left out (the low part), as two (k, k) CSR
     on one pattern (hi + lo is the extended sum to about eps^2).
@@ -171,11 +173,13 @@ def extended_congruence(T: sp.spmatrix, A: sp.spmatrix) -> tuple[sp.csr_matrix, 
     (`bladecli.model.assembly.BladeModel.K0_low`): in double the reduced entries themselves are
     too coarse at 2000 elements (their rounding alone moved 1F by 9.5e-4, measured)."""
     Tc = sp.csr_matrix(T)
-    Ac = sp.coo_matrix(A)
-    Ac.sum_duplicates()
+    parts = [sp.coo_matrix(A)] + ([] if A_low is None else [sp.coo_matrix(A_low)])
+    rows = np.concatenate([P.row for P in parts])
+    cols = np.concatenate([P.col for P in parts])
+    vals = np.concatenate([P.data.astype(np.longdouble) for P in parts])
     k = Tc.shape[1]
-    # B = A T: every entry (r, l, a) of A times every entry (l, j, t) of T's row l
-    B_rows, B_cols, B_vals = _expand(Ac.row, Ac.col, Ac.data.astype(np.longdouble), Tc)
+    # B = A T: every entry (r, l, a) of A (and A_low) times every entry (l, j, t) of T's row l
+    B_rows, B_cols, B_vals = _expand(rows, cols, vals, Tc)
     B_rows, B_cols, B_vals = _summed(B_rows, B_cols, B_vals, k)
     # T^T B: every entry (r, j, b) of B times every entry (r, i, t) of T's row r, at (i, j)
     R_cols, R_rows, R_vals = _expand(B_cols, B_rows, B_vals, Tc)

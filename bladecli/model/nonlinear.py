@@ -858,6 +858,43 @@ class NonlinearBlade:
             (n_dof, n_dof) CSR matrix (or the pair with ``split``); the tangent stiffness is
             its negative.
         """
+        parts, Kn = self._jacobian_blocks(q, omega2, preload, split, load_factor)
+        lay = self.tangent_layout
+        shape = (self.n_dof, self.n_dof)
+        if not split:
+            data = np.bincount(lay.scatter, weights=np.concatenate([parts[0].ravel(),
+                                                                    Kn.ravel()]),
+                               minlength=lay.indices.size)
+            return sp.csr_matrix((data, lay.indices, lay.indptr), shape=shape)
+        none = np.zeros_like(Kn)
+        out = []
+        for Ke, nodes in ((parts[0], none), (parts[1], Kn)):
+            data = np.bincount(lay.scatter, weights=np.concatenate([Ke.ravel(), nodes.ravel()]),
+                               minlength=lay.indices.size)
+            out.append(sp.csr_matrix((data, lay.indices.copy(), lay.indptr.copy()),
+                                     shape=shape))
+        return out[0], out[1]
+
+    @np.errstate(over="ignore", invalid="ignore")
+    def jacobian_extended(self, q: np.ndarray, omega2: float
+                          ) -> tuple[sp.csr_matrix, np.ndarray]:
+        """`jacobian` (the same double sums) and its values summed in np.longdouble, (nnz,) on
+        its pattern: the node sums of the element blocks without their rounding to double, for
+        `local_tangent_low`."""
+        parts, Kn = self._jacobian_blocks(q, omega2, None, False, 1.0)
+        lay = self.tangent_layout
+        weights = np.concatenate([parts[0].ravel(), Kn.ravel()])
+        data = np.bincount(lay.scatter, weights=weights, minlength=lay.indices.size)
+        order = np.argsort(lay.scatter, kind="stable")
+        starts = np.flatnonzero(np.r_[True, np.diff(lay.scatter[order]) != 0])
+        extended = np.add.reduceat(weights[order].astype(np.longdouble), starts)
+        J = sp.csr_matrix((data, lay.indices, lay.indptr), shape=(self.n_dof, self.n_dof))
+        return J, extended
+
+    def _jacobian_blocks(self, q: np.ndarray, omega2: float, preload: np.ndarray | None,
+                         split: bool, load_factor: float) -> tuple[list[np.ndarray], np.ndarray]:
+        """The element blocks (one array, or the material part and the rest with ``split``)
+        and the node blocks of `jacobian`, before they are summed into the matrix."""
         x, theta, _ = self.configuration(q[None])
         x, theta = x[0], theta[0]
         conn = self.mesh.connectivity
@@ -911,21 +948,7 @@ class NonlinearBlade:
         dW, dLam = Wd.imag / _H, Lamd.imag / _H  # (3 perturbations, 3, 3)
         Kn[0][3:, 3:] += np.stack([dW[k].T @ M0 + dLam[k].T @ F0 for k in range(3)], axis=1)
         Kn[0] -= np.diag(np.asarray(self.spec.root_springs, dtype=float))
-        lay = self.tangent_layout
-        shape = (self.n_dof, self.n_dof)
-        if not split:
-            data = np.bincount(lay.scatter, weights=np.concatenate([parts[0].ravel(),
-                                                                    Kn.ravel()]),
-                               minlength=lay.indices.size)
-            return sp.csr_matrix((data, lay.indices, lay.indptr), shape=shape)
-        none = np.zeros_like(Kn)
-        out = []
-        for Ke, nodes in ((parts[0], none), (parts[1], Kn)):
-            data = np.bincount(lay.scatter, weights=np.concatenate([Ke.ravel(), nodes.ravel()]),
-                               minlength=lay.indices.size)
-            out.append(sp.csr_matrix((data, lay.indices.copy(), lay.indptr.copy()),
-                                     shape=shape))
-        return out[0], out[1]
+        return parts, Kn
 
     @cached_property
     def tangent_layout(self) -> TangentLayout:
@@ -1044,6 +1067,25 @@ class NonlinearBlade:
         data = np.empty(lay.indices.size)
         data[lay.blocks] = -(rows[a] @ J.data[lay.blocks] @ cols[b])
         return lay.free_csr(data)
+
+    @np.errstate(over="ignore", invalid="ignore")
+    def local_tangent_low(self, q: np.ndarray, J: sp.csr_matrix, extended: np.ndarray
+                          ) -> sp.csr_matrix:
+        """What `local_tangent` of ``J`` leaves out by its rounding to double: the transform
+        of the Jacobian's extended sums (``extended``, `jacobian_extended`) in np.longdouble,
+        minus `local_tangent`'s double values, on the same free pattern
+        (`bladecli.model.assembly.BladeModel.K0_low`)."""
+        lay = self.tangent_layout
+        rows, cols = self._row_blocks(q), self._local_blocks(q)
+        a, b = lay.pairs[:, 0], lay.pairs[:, 1]
+        ld = np.longdouble
+        hi = np.empty(lay.indices.size)
+        hi[lay.blocks] = -(rows[a] @ J.data[lay.blocks] @ cols[b])
+        full = np.empty(lay.indices.size, dtype=ld)
+        full[lay.blocks] = -(rows[a].astype(ld) @ extended[lay.blocks] @ cols[b].astype(ld))
+        low = (full - hi.astype(ld)).astype(float)
+        low[~np.isfinite(low)] = 0.0
+        return lay.free_csr(low)
 
     def root_basis(self, q: np.ndarray) -> RootBasis:
         """The hinge coordinates of the linearised model about the state q.
@@ -1211,8 +1253,7 @@ def _block_diagonal(blocks: np.ndarray) -> sp.csr_matrix:
     return sp.csr_matrix((blocks.ravel(), (rows, cols)), shape=(n * NDOF, n * NDOF))
 
 
-def linearize(blade: NonlinearBlade, q: np.ndarray, omega2: float,
-              jacobian: sp.csr_matrix | None = None) -> BladeModel:
+def linearize(blade: NonlinearBlade, q: np.ndarray, omega2: float) -> BladeModel:
     """The linear model about a state: ``M x'' + K x = 0`` on the free DOFs.
 
     K is the tangent ``-dr/dq`` mapped to the local-frame DOFs of `local_transform` with its
@@ -1230,8 +1271,6 @@ def linearize(blade: NonlinearBlade, q: np.ndarray, omega2: float,
         blade: the blade.
         q: (n_dof,) state (an equilibrium at omega2, or the undeformed state).
         omega2: Omega^2 of the state, (rad/s)^2.
-        jacobian: dr/dq at (q, omega2) when already computed (a hingeless root only: the
-            hinge coordinates need its two parts).
 
     Returns:
         A `BladeModel` for `bladecli.solvers.eigen` at this speed (its ``tension``, the
@@ -1245,9 +1284,15 @@ def linearize(blade: NonlinearBlade, q: np.ndarray, omega2: float,
     M = blade.free_mass(q)
     free = blade.free
     basis = blade.root_basis(q)
+    K_low = None
     if basis.identity:
-        J = blade.jacobian(q, omega2) if jacobian is None else jacobian
+        # the tangent at q itself (a Newton solve's last tangent may be an iterate's before
+        # the last step: with EA = 1e6 EI its internal loads, and so its geometric stiffness,
+        # are not the state's), its sums and transforms also in extended precision (K0_low:
+        # the polish's residuals take both)
+        J, extended = blade.jacobian_extended(q, omega2)
         K = blade.local_tangent(q, J)
+        K_low = blade.local_tangent_low(q, J, extended)
         model_basis = None
     else:
         J_m, J_r = blade.jacobian(q, omega2, None, True)
@@ -1261,7 +1306,8 @@ def linearize(blade: NonlinearBlade, q: np.ndarray, omega2: float,
     K2 = sp.csr_matrix((np.zeros_like(K.data), K.indices, K.indptr), shape=K.shape)
     tension = np.zeros((blade.mesh.n_elements, 2))  # not a K0 + Omega^2 K2 model: unused
     return BladeModel(spec=blade.spec, mesh=blade.mesh, M=M, K0=K, K2=K2, free=free,
-                      tension=tension, body_arrays=blade.bodies, basis=model_basis)
+                      tension=tension, body_arrays=blade.bodies, basis=model_basis,
+                      K0_low=K_low, K2_low=None if K_low is None else K2.copy())
 
 
 def _check_roundoff(blade: NonlinearBlade, K_rest: sp.csr_matrix, M: sp.csr_matrix,

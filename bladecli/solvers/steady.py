@@ -455,7 +455,10 @@ def modal_model(blade: NonlinearBlade, state: SteadyState) -> BladeModel:
     """
     w2 = state.omega_rad_s**2
     if not any(hasattr(ext, "frozen") for ext in blade.external):
-        return linearize(blade, state.q, w2, state.jacobian)  # type: ignore[arg-type]
+        # not the solve's last tangent: it may be from the iterate before the last step, and
+        # with EA = 1e6 EI the geometric stiffness of that iterate's internal loads moved the
+        # 1F of decks/reference/nrel5mw-bmodes.yaml by 1.8e-5 at 96 elements (issue 22)
+        return linearize(blade, state.q, w2)
     x, _, R = blade.configuration(state.q[None])
     external = tuple(ext.frozen(x[0].real, R[0].real, w2) if hasattr(ext, "frozen") else ext
                      for ext in blade.external)
