@@ -1135,10 +1135,12 @@ PROBLEMS: tuple[Problem, ...] = (
             "With the stiffnesses given as numbers (EA = GA = 1e12 N) the round-off of their "
             "entries, eps GA / l_e, swamps the O(h^2) error from 80 elements on. Rigid, the "
             "strains are constrained (`bladecli.model.constraints`, docs/theory.md) and the "
-            "order holds to 500 elements; what remains at 1000 is the round-off of the "
-            "Euler-Bernoulli stiffness itself (entries EI / l_e^3, a bound growing as n^3.5), "
-            "which the bound column states. EA: rigid alone removes the axial part; the "
-            "cantilever's floor above is the shear's."),
+            "order holds to 500 elements; at 1000 the error is still the O(h^2) one (the "
+            "eigen-solver's polish takes its residuals from the congruence summed in extended "
+            "precision, docs/theory.md \"Rigid strains\"), and the bound column, that of the "
+            "double entries of the Euler-Bernoulli stiffness (EI / l_e^3, growing as n^3.5), "
+            "is on the safe side. EA: rigid alone removes the axial part; the cantilever's "
+            "floor above is the shear's."),
     Problem("nrel5mw", "NREL 5MW reference blade: its deck's mesh, and its BModes twin",
             "decks/reference/nrel5mw.yaml (the NREL 5MW ElastoDyn deck shipped with pyBModes "
             "1.19.1, `blade import elastodyn`; 12.1 rpm, precone -2.5 deg, about the steady "

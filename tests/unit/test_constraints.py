@@ -183,3 +183,50 @@ def test_shear_rigid_blade_with_one_axis_at_any_twist() -> None:
         G = _rows(spec, m.mesh, m.free)
         assert np.abs(G @ c.T.toarray()).max() <= 1e-12 * np.abs(G).max()
         assert la.svdvals(c.T.toarray()).min() > 1e-6
+
+
+def test_extended_congruence_is_the_exactly_rounded_product() -> None:
+    """`extended_congruence` of a rigid cantilever's K0 (with its low part): hi + lo equals T^T A T
+    with A = K0 + K0_low formed densely in np.longdouble, and hi is that value rounded to double
+    (to one unit of double rounding of the entry, relative to the largest term |T|^T |A| |T|
+    times the long double's eps: the dense sum's own rounding)."""
+    from bladecli.model.constraints import extended_congruence
+
+    # a hingeless cantilever (the assembly's low part is kept on nodal DOFs only)
+    spec = uniform_spec(length=4.0, m=3.0, EIy=2e4, EIz=8e4, GJ=1e5, EA=RIGID, GA=RIGID,
+                        Jx=1e-8, Jy=0.0, Jz=0.0, elements=6)
+    full = assemble_unconstrained(spec)
+    assert full.K0_low is not None
+    T = assemble(spec).basis.T.toarray().astype(np.longdouble)
+    A = full.K0.toarray().astype(np.longdouble) + full.K0_low.toarray().astype(np.longdouble)
+    exact = T.T @ A @ T
+    hi, lo = extended_congruence(assemble(spec).basis.T, full.K0, full.K0_low)
+    assert np.array_equal(hi.indices, lo.indices) and np.array_equal(hi.indptr, lo.indptr)
+    scale = np.abs(T).T @ np.abs(A) @ np.abs(T)
+    got = hi.toarray().astype(np.longdouble) + lo.toarray().astype(np.longdouble)
+    tol = 64 * np.finfo(np.longdouble).eps * scale
+    assert np.all(np.abs(got - exact) <= tol)
+    assert np.all(np.abs(hi.toarray() - exact.astype(float)) <= np.abs(exact.astype(float))
+                  * np.finfo(float).eps + tol.astype(float))
+
+
+def test_assembly_low_part_is_what_the_double_sums_leave_out() -> None:
+    """`_Scatter.matrix_split`: its double part is `matrix` itself (the model's K0 unchanged
+    bit for bit), and double + low equals the node sums in np.longdouble of the same COO
+    values to the long double's rounding."""
+    from bladecli.model.assembly import _Scatter
+
+    rng = np.random.default_rng(3)
+    rows = rng.integers(-1, 8, 400)
+    cols = rng.integers(0, 8, 400)
+    values = rng.standard_normal(400) * 10.0 ** rng.integers(-8, 9, 400)
+    sc = _Scatter.of(rows, cols, 8)
+    hi, lo = sc.matrix_split(values)
+    assert np.array_equal(hi.data, sc.matrix(values).data)
+    exact = np.zeros((8, 8), dtype=np.longdouble)
+    keep = rows >= 0
+    np.add.at(exact, (rows[keep], cols[keep]), values[keep].astype(np.longdouble))
+    got = hi.toarray().astype(np.longdouble) + lo.toarray().astype(np.longdouble)
+    bound = np.zeros((8, 8), dtype=np.longdouble)
+    np.add.at(bound, (rows[keep], cols[keep]), np.abs(values[keep]).astype(np.longdouble))
+    assert np.all(np.abs(got - exact) <= 16 * np.finfo(np.longdouble).eps * bound)

@@ -17,8 +17,9 @@ long as round-off stays below it: with EA = GA = 1e12 N on this blade the round-
 stiff entries is -8.2e-5 at 80 elements and -8.1e-3 at 1000 (measured), with them rigid the
 order holds to 500 elements (e = -3.7e-7; round-off bound of `bladecli.solvers.roundoff`
 5e-6). What is left beyond is the Euler-Bernoulli stiffness itself: entries EI / l^3 that a
-smooth mode cancels, a bound growing as n^3.5 (6e-5 at 1000 elements, measured error
--6e-5 .. +8e-5 depending on the factorisation's shift; docs/verification.md "Rigid strains").
+smooth mode cancels, a bound growing as n^3.5 (6e-5 at 1000 elements, 6.7e-4 at 2000); with
+the polish kept and its residuals from the extended congruence the measured error is the
+O(h^2) one to 2000 elements (docs/theory.md "Rigid strains").
 The Wright table has 4 significant digits, good to one unit of the last (1e-3 absolute) plus
 the O(h^2) error at the mesh (2e-5 at 200 elements).
 """

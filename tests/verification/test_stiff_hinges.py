@@ -281,9 +281,10 @@ def test_well_conditioned_articulated_deck_unchanged() -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="known: the hingeless NREL 5MW deck's 1F/1L drift by "
-                   "2e-5..3e-5 between 125 and 1000 elements (docs/theory.md, Hinge coordinates); "
-                   "the EA/GA rigid constraints are not implemented yet")
+@pytest.mark.xfail(strict=True, reason="known: the reference, Richardson over 500 and 1000 "
+                   "uniform elements, is not one: their elements straddle table rows and the "
+                   "error is not h^2 (1F -3.5e-5, -1.2e-5, -2.1e-5, -5.2e-6 at 125, 250, 500, "
+                   "1000); test_nrel5mw_bmodes_fine_meshes checks against the row-aligned family")
 def test_nrel5mw_bmodes_drift() -> None:
     """pyBModes NREL 5MW to 1000 elements: 250, 500 and 1000 elements within 1e-5 of the
     Richardson value of 500 and 1000 (issue 22), plus the h^2 error estimate itself."""
@@ -303,6 +304,47 @@ def test_nrel5mw_bmodes_drift() -> None:
         # the h^2 error of n elements, scaled from 125, plus 1e-5 of drift allowed
         allowed = np.abs(res[125] / ref - 1.0) * (125 / n) ** 2 + 1e-5
         assert np.all(np.abs(res[n] / ref - 1.0) <= allowed), n
+
+
+@pytest.mark.slow
+def test_nrel5mw_bmodes_fine_meshes() -> None:
+    """pyBModes NREL 5MW (coned, nonlinear steady state, EA = 1e6 EI, D16/D34): the first six
+    modes at 500 and 1000 uniform elements within their `error_bound` of the deck converged,
+    and at 1000 within 1e-5 of it (issue 22: no drift above 1e-5 to 1000 elements).
+
+    Truth: Richardson in h^2 and h^4 over the row-aligned family of 96, 192 and 384 elements
+    (2, 4, 8 times the automatic base), known to |R(96, 192, 384) / R(192, 384) - 1| (<= 4e-7,
+    measured), which is added to the bound. Before (issue 22): 1F +3.2e-5 and 2F +7.4e-6 at
+    1000 elements, from the linear model about the state taken with the Newton solve's last
+    tangent, an iterate's before the last step (measured after: +6.8e-6, +6.1e-7)."""
+    from bladecli.cases.accuracy import solve_with_estimate
+    from bladecli.cases.models import modal_model as deck_modal_model
+    from bladecli.deck.convert import to_spec
+    from bladecli.deck.load import load_deck
+    from bladecli.model.automesh import base_counts, family_spec
+    from bladecli.verification.problems import deck_path
+
+    deck = load_deck(deck_path("reference/nrel5mw-bmodes.yaml"))
+    spec = to_spec(deck)
+    labels = ("1F", "1L", "2F", "2L", "3F", "4F")
+    lam = []
+    for k in (2, 4, 8):
+        model, _ = deck_modal_model(family_spec(spec, k * base_counts(spec)), None)
+        r = modes(model, rpm=spec.rpm, count=8)
+        lam.append([r.by_label(label).omega_squared for label in labels])
+    l96, l192, l384 = np.array(lam)
+    truth = np.sqrt((64.0 * l384 - 20.0 * l192 + l96) / 45.0)
+    u = np.abs(truth / np.sqrt(l384 + (l384 - l192) / 3.0) - 1.0)
+    for n in (500, 1000):
+        result, _ = solve_with_estimate(to_spec(deck, elements=n), None, 6)
+        assert result.accuracy is not None and result.accuracy.error_bound is not None
+        for j, label in enumerate(labels):
+            mode = result.by_label(label)
+            e = abs(mode.omega_rad_s / truth[j] - 1.0)
+            bound = result.accuracy.error_bound[result.modes.index(mode)]
+            assert e <= bound + u[j], (n, label, e, bound)
+            if n == 1000:
+                assert e <= 1e-5 + u[j], (label, e)
 
 
 def _damped_exact(c: float) -> tuple[complex, complex]:
