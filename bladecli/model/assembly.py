@@ -444,12 +444,15 @@ class BladeModel:
             coordinates are the independent ones, ``free`` their DOFs, and the operators of
             `congruence` and `material` are assembled on the unconstrained free DOFs
             (`carrier`).
-        K0_low, K2_low: with rigid strains, what rounding the congruences T^T K0 T and
-            T^T K2 T to double left out (`StrainConstraints.reduce_split`); the eigen-solver's
-            polish takes its residuals from K0 + K0_low + Omega^2 (K2 + K2_low) in extended
-            precision. None elsewhere. A copy of the model with other K0, K2
-            (``dataclasses.replace``) keeps them: they are below eps |K|, so a stale low part
-            costs at most the accuracy of storing K in double.
+        K0_low, K2_low: what the rounding of K0 and K2 to double left out of their sums, on
+            the same pattern: the node sums of the element blocks on nodal DOFs
+            (`_Scatter.matrix_split`), the nonlinear tangent's sums and frame transforms about
+            a steady state (`bladecli.model.nonlinear.linearize`), and with rigid strains the
+            congruences T^T K T (`StrainConstraints.reduce_split`). The eigen-solver's polish
+            takes its residuals from K0 + K0_low + Omega^2 (K2 + K2_low) in extended
+            precision. None in hinge coordinates and on hubs (K as stored). A copy of the
+            model with other K0, K2 (``dataclasses.replace``) keeps them: they are below
+            eps |K|, so a stale low part costs at most the accuracy of storing K in double.
     """
 
     spec: BladeSpec

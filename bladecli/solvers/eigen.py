@@ -513,8 +513,10 @@ class ExtendedSum:
 
 def _extended_stiffness(model: BladeModel, omega_rad_s: float, transpose: bool = False
                         ) -> ExtendedSum | None:
-    """K(Omega) with the low parts of rigid strains' congruences (`BladeModel.K0_low`), for the
-    polish's residuals; None for a model without them (the polish then rounds K to double)."""
+    """K(Omega) with the low parts of the model's sums (`BladeModel.K0_low`: the assembly's
+    node sums, the nonlinear tangent's sums and frame transforms, rigid strains' congruences)
+    for the polish's residuals; None for a model without them (the polish then takes K as
+    stored in double)."""
     if model.K0_low is None or model.K2_low is None:
         return None
     w2 = omega_rad_s**2
@@ -546,9 +548,9 @@ def _refine(
 ) -> tuple[np.ndarray, np.ndarray]:
     """`refine_pairs` on a pattern (K's values ``kvals`` on it, M's in ``pattern.m``).
 
-    ``Ke``: the stiffness of the residuals, default K in extended precision; a rigid-strain
-    model's extended congruence (`_extended_stiffness`), so that the polished pair is that of
-    the stiffness before its rounding to double (the LU stays that of ``kvals``).
+    ``Ke``: the stiffness of the residuals, default K in extended precision; a model's K with
+    the low parts of its sums (`_extended_stiffness`), so that the polished pair is that of the
+    stiffness before its rounding to double (the LU stays that of ``kvals``).
 
     ``thorough`` (default: up to `DENSE_MAX_DOF` DOFs) takes every chord step until the update
     vanishes; otherwise the iteration stops once the eigenvalue has converged.
