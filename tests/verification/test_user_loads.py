@@ -370,6 +370,11 @@ def test_sensitivities_about_a_loaded_state_match_finite_differences(name: str) 
     ours = np.array([next(e.d_omega_dp for e in result.entries if e.label == label)
                      for label in labels])
     tol = np.maximum(1e-5 * np.abs(fd), 4.0 * np.abs(d2 - d1) * 4.0 / 3.0)
+    # a derivative that is 0 (1F, 2F against EIz) leaves the differences' round-off: the
+    # polished omegas repeat to about 1e-15 relative (the polish's last update), so a central
+    # difference carries up to ~1e-15 omega / h; 10 times that is allowed (d1 and d2 can
+    # carry the same noise, and then their difference does not show it)
+    tol = np.maximum(tol, 1e-14 * np.abs(omegas(spec)) / h)
     assert np.all(np.abs(ours - fd) <= tol), (ours, fd, (ours - fd) / fd)
 
 
