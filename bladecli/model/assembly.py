@@ -444,6 +444,15 @@ class BladeModel:
             coordinates are the independent ones, ``free`` their DOFs, and the operators of
             `congruence` and `material` are assembled on the unconstrained free DOFs
             (`carrier`).
+        K0_low, K2_low: what the rounding of K0 and K2 to double left out of their sums, on
+            the same pattern: the node sums of the element blocks on nodal DOFs
+            (`_Scatter.matrix_split`), the nonlinear tangent's sums and frame transforms about
+            a steady state (`bladecli.model.nonlinear.linearize`), and with rigid strains the
+            congruences T^T K T (`StrainConstraints.reduce_split`). The eigen-solver's polish
+            takes its residuals from K0 + K0_low + Omega^2 (K2 + K2_low) in extended
+            precision. None in hinge coordinates and on hubs (K as stored). A copy of the
+            model with other K0, K2 (``dataclasses.replace``) keeps them: they are below
+            eps |K|, so a stale low part costs at most the accuracy of storing K in double.
     """
 
     spec: BladeSpec
@@ -455,6 +464,8 @@ class BladeModel:
     tension: np.ndarray
     body_arrays: BodyArrays
     basis: RootBasis | StrainConstraints | None = None
+    K0_low: sp.csr_matrix | None = None
+    K2_low: sp.csr_matrix | None = None
 
     @cached_property
     def pattern(self) -> Pattern:
@@ -660,6 +671,20 @@ class _Scatter:
         return sp.csr_matrix((data, self.indices.copy(), self.indptr.copy()),
                              shape=(self.n, self.n))
 
+    def matrix_split(self, values: np.ndarray) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+        """`matrix` (the same double sums) and what their rounding left out: the low part,
+        (the sums in np.longdouble) - (the double sums), on the same pattern
+        (`BladeModel.K0_low`)."""
+        hi = self.matrix(values)
+        order = np.argsort(self.slot, kind="stable")
+        starts = np.flatnonzero(np.r_[True, np.diff(self.slot[order]) != 0])
+        with np.errstate(over="ignore", invalid="ignore"):
+            sums = np.add.reduceat(values[self.keep][order].astype(np.longdouble), starts)
+            low = (sums - hi.data.astype(np.longdouble)).astype(float)
+        low[~np.isfinite(low)] = 0.0  # an overflowing entry: reported by _check_finite
+        return hi, sp.csr_matrix((low, self.indices.copy(), self.indptr.copy()),
+                                 shape=(self.n, self.n))
+
 
 @dataclass(frozen=True)
 class _Layout:
@@ -767,9 +792,11 @@ def constrain(model: BladeModel) -> BladeModel:
     mesh = model.mesh
     c = strain_constraints(model.spec, mesh.x, mesh.span, mesh.connectivity, model.free,
                            model.basis)
-    return BladeModel(spec=model.spec, mesh=mesh, M=c.reduce(model.M), K0=c.reduce(model.K0),
-                      K2=c.reduce(model.K2), free=model.free[c.keep], tension=model.tension,
-                      body_arrays=model.body_arrays, basis=c)
+    K0, K0_low = c.reduce_split(model.K0, model.K0_low)
+    K2, K2_low = c.reduce_split(model.K2, model.K2_low)
+    return BladeModel(spec=model.spec, mesh=mesh, M=c.reduce(model.M), K0=K0, K2=K2,
+                      free=model.free[c.keep], tension=model.tension,
+                      body_arrays=model.body_arrays, basis=c, K0_low=K0_low, K2_low=K2_low)
 
 
 # products of values near the ends of the floating-point range overflow: _check_finite reports
@@ -824,11 +851,13 @@ def assemble_unconstrained(
     k2 = np.concatenate([Kp.ravel(), Kc.ravel(), np.zeros(NDOF)])
     M = layout.m.matrix(Mb.ravel())
     if basis.identity:
-        K0 = layout.k.matrix(k0)
-        K2 = layout.k.matrix(k2)
+        # the node sums of the element blocks, and what their rounding left out (the
+        # eigen-solver's polish takes its residuals from both: BladeModel.K0_low)
+        K0, K0_low = layout.k.matrix_split(k0)
+        K2, K2_low = layout.k.matrix_split(k2)
         _check_finite(spec, K0, K2, M)
         model = BladeModel(spec=spec, mesh=mesh, M=M, K0=K0, K2=K2, free=free, tension=T2,
-                           body_arrays=bodies)
+                           body_arrays=bodies, K0_low=K0_low, K2_low=K2_low)
         # the cached `BladeModel.pattern`, from the mesh's layout instead of a search of the
         # matrices (a copy by dataclasses.replace computes its own)
         model.__dict__["pattern"] = layout.pattern(K0, K2, M)

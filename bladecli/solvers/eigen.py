@@ -494,6 +494,37 @@ class ExtendedMatrix:
         return out
 
 
+class ExtendedSum:
+    """sum_p c_p A_p as an operator whose products with a vector are accumulated in
+    np.longdouble (`ExtendedMatrix` per term): a stiffness whose extended-precision parts are
+    kept apart, K0 + K0_low + Omega^2 (K2 + K2_low) (`BladeModel.K0_low`)."""
+
+    def __init__(self, terms: Sequence[tuple[float, sp.spmatrix]]) -> None:
+        self.terms = [(np.longdouble(c), ExtendedMatrix(A)) for c, A in terms]
+        self.shape = self.terms[0][1].shape
+
+    def __matmul__(self, x: np.ndarray) -> np.ndarray:
+        """sum_p c_p (A_p x), accumulated in np.longdouble."""
+        out = np.zeros((self.shape[0], *x.shape[1:]), dtype=np.longdouble)
+        for c, A in self.terms:
+            out += c * (A @ x)
+        return out
+
+
+def _extended_stiffness(model: BladeModel, omega_rad_s: float, transpose: bool = False
+                        ) -> ExtendedSum | None:
+    """K(Omega) with the low parts of the model's sums (`BladeModel.K0_low`: the assembly's
+    node sums, the nonlinear tangent's sums and frame transforms, rigid strains' congruences)
+    for the polish's residuals; None for a model without them (the polish then takes K as
+    stored in double)."""
+    if model.K0_low is None or model.K2_low is None:
+        return None
+    w2 = omega_rad_s**2
+    parts = (model.K0, model.K0_low, model.K2, model.K2_low)
+    return ExtendedSum([(c, A.T.tocsr() if transpose else A)
+                        for c, A in zip((1.0, 1.0, w2, w2), parts, strict=True)])
+
+
 def _pattern_of(K: sp.spmatrix, M: sp.spmatrix) -> tuple[Pattern, np.ndarray]:
     """A pattern of K and M with K's values on it (for callers that pass matrices)."""
     pattern = Pattern.of(K, sp.csr_matrix(K.shape), M)
@@ -513,8 +544,13 @@ def _refine(
     iterations: int,
     groups: list[np.ndarray] | None = None,
     thorough: bool | None = None,
+    Ke: ExtendedMatrix | ExtendedSum | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """`refine_pairs` on a pattern (K's values ``kvals`` on it, M's in ``pattern.m``).
+
+    ``Ke``: the stiffness of the residuals, default K in extended precision; a model's K with
+    the low parts of its sums (`_extended_stiffness`), so that the polished pair is that of the
+    stiffness before its rounding to double (the LU stays that of ``kvals``).
 
     ``thorough`` (default: up to `DENSE_MAX_DOF` DOFs) takes every chord step until the update
     vanishes; otherwise the iteration stops once the eigenvalue has converged.
@@ -529,7 +565,8 @@ def _refine(
     # K x needs extended precision: its stiff entries cancel in a bending mode's residual. M x
     # has no such cancellation: lam M x in double is as accurate as the eigenvalue needs, and
     # large models take it so; small ones in extended precision too (smooth eigenvectors)
-    Ke = ExtendedMatrix(K)
+    if Ke is None:
+        Ke = ExtendedMatrix(K)
     Me = ExtendedMatrix(M) if thorough else M
     lam_out = lam.astype(float).copy()
     X_out = X.astype(float).copy()
@@ -603,10 +640,37 @@ def _refine(
                 if not thorough and (abs(dl) <= 1e-12 * scale or (
                         rate < 0.5 and abs(dl) * rate / (1.0 - rate) <= 1e-13 * scale)):
                     break
-            if ok and abs(lj - lam_out[j]) <= 1e-4 * max(abs(lam_out[j]), 1e-300):
+            if ok and _same_pair(lam, j, lj, Q[:, col], x, M):
                 lam_out[j] = lj
                 X_out[:, j] = x
     return lam_out, X_out
+
+
+POLISH_WINDOW = 1.0e-4
+"""A polished eigenvalue within this (relative) of its start is taken as the same pair."""
+
+POLISH_MAC = 0.99
+"""Beyond `POLISH_WINDOW`, a polished pair is the same pair if its vector keeps this MAC with
+the start and its eigenvalue moved by less than half the distance to the neighbouring ones.
+Why: the unpolished eigenvalues of a finely meshed stiff blade are further off than the window
+(issue 22: shear-rigid cantilever, 1000 elements, 1F 1.2e-4 off in omega^2 with the shift of
+`_shift_of`, 2.8e-5 with a shift 1000 times smaller), and the polish was then discarded."""
+
+
+def _same_pair(lam: np.ndarray, j: int, polished: float, start: np.ndarray, x: np.ndarray,
+               M: sp.spmatrix) -> bool:
+    """Whether the polish of pair j (start ``lam[j]``, vector ``start``) to (``polished``,
+    ``x``) stayed on its own eigenpair rather than running off to another one."""
+    move = abs(polished - lam[j])
+    if move <= POLISH_WINDOW * max(abs(lam[j]), 1e-300):
+        return True
+    others = np.abs(np.delete(lam, j) - lam[j])
+    if others.size and move >= 0.5 * float(others.min()):
+        return False
+    Ms = M @ start
+    with np.errstate(over="ignore", invalid="ignore"):
+        mac = float(Ms @ x) ** 2 / (float(Ms @ start) * float(x @ (M @ x)))
+    return bool(np.isfinite(mac) and mac >= POLISH_MAC)
 
 
 def refine_pairs(
@@ -998,12 +1062,13 @@ def solve(
         if todo.size:
             assert K is not None
             lam_r, Xr[:, todo] = _refine(pattern, kvals, K, M, lam[todo], Xr[:, todo], 4,
-                                         groups)
+                                         groups, Ke=_extended_stiffness(model, omega_rad_s))
             if Yr is not None:
                 Kt = K.T.tocsr()
                 pt, kt = _pattern_of(Kt, M)
                 simple = [g for g in groups if g.size == 1]
-                _, Yr[:, todo] = _refine(pt, kt, Kt, M, lam[todo], Yr[:, todo], 4, simple)
+                _, Yr[:, todo] = _refine(pt, kt, Kt, M, lam[todo], Yr[:, todo], 4, simple,
+                                         Ke=_extended_stiffness(model, omega_rad_s, True))
             lam[todo] = lam_r
     # a mode at the edge of a mechanism (a cantilever with GJ = 1e-300: torsion at ~0 Hz,
     # refined by Newton on a nearly singular K - lam M) can come out with entries near the
