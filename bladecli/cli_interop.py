@@ -141,16 +141,27 @@ def import_windio(
             "without it they become sections[].prebend/sweep and rotor.precone.",
         ),
     ] = False,
+    aero: Annotated[
+        bool,
+        typer.Option(
+            "--aero",
+            help="Also fill aero: (chord, twist, ac and the linear part of the airfoil polars "
+            "from the outer shape, density, a wind operation at the rated wind speed) and set "
+            "physics.aerodynamics: quasi-steady (docs/interop.md). With --rpm 0 the deck "
+            "takes the file's rated rotor speed.",
+        ),
+    ] = False,
 ) -> None:
     """Convert the blade of a WindIO turbine file to a deck.
 
     Example: blade import windio IEA-15-240-RWT.yaml --rpm 7.56 -o iea15.yaml
     """
     from bladecli.interop.windio import windio_to_deck
+    from bladecli.interop.windio_aero import windio_aero_to_deck
 
     try:
         target = _deck_output(source, out)
-        converted = windio_to_deck(
+        converted = (windio_aero_to_deck if aero else windio_to_deck)(
             source, blade=blade, rpm=rpm, elements=elements, straighten=straighten
         )
     except BladeError as exc:

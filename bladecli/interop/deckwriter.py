@@ -40,6 +40,8 @@ _TOP_ORDER = (
     "mesh",
     "sections",
     "masses",
+    "physics",
+    "aero",
 )
 
 
@@ -160,19 +162,34 @@ def render_deck(
         if isinstance(value, Mapping):
             out.append(_line(f"{key}:", comments.get((key,))))
             for sub, item in value.items():
-                out.append(_line(f"  {sub}: {_scalar(item)}", comments.get((key, sub))))
-        elif isinstance(value, list | tuple) and value and isinstance(value[0], Mapping):
+                if _is_table(item):  # e.g. aero.sections
+                    out.append(_line(f"  {sub}:", comments.get((key, sub))))
+                    out += _table_lines(item, (key, sub), "    ", comments)
+                else:
+                    out.append(_line(f"  {sub}: {_scalar(item)}", comments.get((key, sub))))
+        elif _is_table(value):
             out.append(_line(f"{key}:", comments.get((key,))))
-            for index, row in enumerate(value):
-                first = True
-                for sub, item in row.items():
-                    lead = "  - " if first else "    "
-                    note = comments.get((key, index)) if first else comments.get((key, index, sub))
-                    out.append(_line(f"{lead}{sub}: {_scalar(item)}", note))
-                    first = False
+            out += _table_lines(value, (key,), "  ", comments)
         else:
             out.append(_line(f"{key}: {_scalar(value)}", comments.get((key,))))
     return "\n".join(out) + "\n"
+
+
+def _is_table(value: Any) -> bool:
+    """Whether ``value`` is a non-empty list of mappings (rendered one key per line)."""
+    return isinstance(value, list | tuple) and bool(value) and isinstance(value[0], Mapping)
+
+
+def _table_lines(rows: Sequence[Mapping[str, Any]], where: Path_, indent: str,
+                 comments: Mapping[Path_, str]) -> list[str]:
+    """A list of mappings, one key per line, each row's comment on its first line."""
+    out = []
+    for index, row in enumerate(rows):
+        for k, (sub, item) in enumerate(row.items()):
+            lead = f"{indent}- " if k == 0 else f"{indent}  "
+            note = comments.get((*where, index)) if k == 0 else comments.get((*where, index, sub))
+            out.append(_line(f"{lead}{sub}: {_scalar(item)}", note))
+    return out
 
 
 def build_deck(

@@ -28,8 +28,9 @@ where a wind turbine's sections work (about 6 to 10 deg above the zero-lift angl
 wind speed). On the NREL 5MW polars the lift of this window is a line to an rms residual of
 0.004 to 0.008 in Cl, except the 40%-thick DU40 at the root (0.08)."""
 
-NO_LIFT = 1.0e-9
-"""|Cl| below which a polar has no lift (a cylinder)."""
+NO_LIFT = 1.0e-3
+"""|Cl| below which a polar has no lift (a cylinder; the IEA-15 windIO file gives its root
+cylinder Cl = 1e-4 at every angle)."""
 
 
 class PolarError(ValueError):

@@ -697,16 +697,62 @@ def _precone(src: _Source, cone: Any, unit: str, straighten: bool) -> tuple[floa
 
 # overflowing products of huge values are refused by the deck validation of build_deck, naming
 # the field; numpy's warnings would only clutter that message
+def windio_to_deck(path: str | Path, **options: Any) -> ConvertedDeck:
+    """Convert the blade of a WindIO turbine file to a deck (the structure only; with its
+    ``aero`` block: `bladecli.interop.windio_aero.windio_aero_to_deck`).
+
+    Args:
+        path: the WindIO ``.yaml`` file.
+        options: ``blade``, ``rpm``, ``elements``, ``straighten``, as `windio_parts`.
+
+    Returns:
+        The validated deck, its commented YAML text and the list of conversions made.
+
+    Raises:
+        DeckError: as `windio_parts`.
+    """
+    return windio_parts(path, **options).build()
+
+
+@dataclass
+class WindioParts:
+    """The deck of a WindIO file as plain data, before it is validated and rendered.
+
+    Attributes:
+        src: the parsed file.  blade: the blade component's key.  layout: its windIO layout.
+        data: the deck-shaped data.  notes, comments: the header notes and trailing comments.
+        header: the first header lines.  grid: the windIO grid coordinate (0 root, 1 tip) of
+        every row of ``data["sections"]``.
+    """
+
+    src: _Source
+    blade: str
+    layout: _Layout
+    data: dict[str, Any]
+    notes: list[str]
+    comments: dict[Path_, str]
+    header: list[str]
+    grid: np.ndarray
+
+    def build(self) -> ConvertedDeck:
+        """Validate and render the deck (`bladecli.interop.deckwriter.build_deck`)."""
+        src = self.src
+        return build_deck(self.data, source=src.path, kind="WindIO", header=self.header,
+                          notes=self.notes, comments=self.comments,
+                          warnings=[src.encoding_note] if src.encoding_note else [])
+
+
 @np.errstate(over="ignore", invalid="ignore")
-def windio_to_deck(
+def windio_parts(
     path: str | Path,
     *,
     blade: str | None = None,
     rpm: float = 0.0,
     elements: int | None = None,
     straighten: bool = False,
-) -> ConvertedDeck:
-    """Convert the blade of a WindIO turbine file to a deck.
+) -> WindioParts:
+    """The deck of the blade of a WindIO turbine file as data, before it is validated and
+    rendered (`WindioParts.build`, `windio_to_deck`).
 
     Args:
         path: the WindIO ``.yaml`` file.
@@ -717,9 +763,6 @@ def windio_to_deck(
             straight, radial blade along the arc length of its axis, recording what is dropped
             in the deck's header. Without it they become ``sections[i].prebend`` /
             ``.sweep`` and ``rotor.precone``.
-
-    Returns:
-        The validated deck, its commented YAML text and the list of conversions made.
 
     Raises:
         DeckError: the file cannot be read, lacks the beam properties, or holds something the
@@ -856,15 +899,7 @@ def windio_to_deck(
         f"bladecli deck imported from WindIO file {Path(path).name} (component {name})",
         "by `blade import windio`.",
     ]
-    return build_deck(
-        data,
-        source=Path(path),
-        kind="WindIO",
-        header=header,
-        notes=notes,
-        comments=comments,
-        warnings=[src.encoding_note] if src.encoding_note else [],
-    )
+    return WindioParts(src, name, layout, data, notes, comments, header, np.asarray(grid))
 
 
 def _blade_count(src: _Source) -> int | None:
