@@ -68,6 +68,7 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from typing import Protocol
 
 import numpy as np
@@ -97,6 +98,15 @@ BEM_MAX_BISECTIONS = 200
 BUHL_SWITCH = 2.0 / 3.0
 """k = sigma' Cn / (4 F sin^2 phi) above which the axial induction (a > 0.4) follows Buhl's
 empirical thrust curve instead of momentum theory (B3)."""
+
+
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(..., 3) x (..., 3) -> (..., 3): the cross product, broadcast, with the operations of
+    ``np.cross`` (the same numbers, to the bit) without its axis handling, which cost 35% of a
+    wind fan plot's time in the BEM's strip loads (benchmarks/aero_fanplot_bench.py)."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
 
 
 def skew(v: np.ndarray) -> np.ndarray:
@@ -135,16 +145,18 @@ class Strips:
     cm0: np.ndarray
     theta: np.ndarray
 
-    @property
+    @cached_property
     def axes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(c0, n0, e1), each (n, 3): chord (toward the LE), normal and span unit vectors."""
+        """(c0, n0, e1), each (n, 3): chord (toward the LE), normal and span unit vectors
+        (computed once per strips: the BEM bisection evaluates the loads of the same strips
+        some 45 times)."""
         ct, st = np.cos(self.theta), np.sin(self.theta)
         zero = np.zeros_like(ct)
         c_loc = np.stack([zero, ct, st], axis=1)
         n_loc = np.stack([zero, -st, ct], axis=1)
         c0 = np.einsum("nij,nj->ni", self.frame, c_loc)
         n0 = np.einsum("nij,nj->ni", self.frame, n_loc)
-        return c0, n0, np.cross(c0, n0)
+        return c0, n0, cross(c0, n0)
 
     @property
     def d34(self) -> np.ndarray:
@@ -227,8 +239,8 @@ def relative_air(strips: Strips, omega: float, v_air: np.ndarray, z: np.ndarray)
     p0 = strips.d34[:, None] * c0
     u, du, dphi = z[:, :3], z[:, 6:9], z[:, 9:]
     pitch_rate = np.einsum("ni,ni->n", dphi, e1)
-    return (v_air - omega * np.cross(_EZ, strips.position + u) - du
-            - pitch_rate[:, None] * np.cross(e1, p0))
+    return (v_air - omega * cross(_EZ, strips.position + u) - du
+            - pitch_rate[:, None] * cross(e1, p0))
 
 
 def strip_loads(strips: Strips, rho: float, omega: float, v_air: np.ndarray,
@@ -240,14 +252,31 @@ def strip_loads(strips: Strips, rho: float, omega: float, v_air: np.ndarray,
         v_air: (n, 3) air velocity at the nodes, hub frame, m/s.
         z: (n, 12) node states (u, phi, du, dphi) in the hub frame; default zero.
     """
-    n = strips.dr.size
-    z = np.zeros((n, 12)) if z is None else z
+    F, c, e, q, pitch_rate, k = _strip_forces(strips, rho, omega, v_air, z)
+    M = (cross(strips.ac[:, None] * c, F)
+         + (k * strips.chord * (strips.cm0 * q * q + PITCH_DAMPING * strips.d34 * q * pitch_rate)
+            )[:, None] * e)
+    return strips.dr[:, None] * np.concatenate([F, M], axis=1)
+
+
+def _strip_forces(strips: Strips, rho: float, omega: float, v_air: np.ndarray,
+                  z: np.ndarray | None) -> tuple[np.ndarray, ...]:
+    """The forces of `strip_loads` per strip length, (n, 3), and what its moments take: the
+    turned chord and span axes c, e, the dynamic speed q, the pitch rate and rho c / 2. With
+    ``z`` None (the strips in their state, at rest) the zero motion is not added: the same
+    numbers (up to the sign of a zero) at less cost, as the BEM bisection evaluates them."""
     c0, n0, e1 = strips.axes
-    phi = z[:, 3:6]
-    c = c0 + np.cross(phi, c0)
-    nn = n0 + np.cross(phi, n0)
-    e = e1 + np.cross(phi, e1)
-    W = relative_air(strips, omega, v_air, z)
+    if z is None:
+        c, nn, e = c0, n0, e1
+        W = v_air if omega == 0.0 else v_air - omega * cross(_EZ, strips.position)
+        pitch_rate = np.zeros(strips.dr.size)
+    else:
+        phi = z[:, 3:6]
+        c = c0 + cross(phi, c0)
+        nn = n0 + cross(phi, n0)
+        e = e1 + cross(phi, e1)
+        W = relative_air(strips, omega, v_air, z)
+        pitch_rate = np.einsum("ni,ni->n", z[:, 9:], e1)
     Wc = np.einsum("ni,ni->n", W, c)
     Wn = np.einsum("ni,ni->n", W, nn)
     q = np.hypot(Wc, Wn)
@@ -257,11 +286,7 @@ def strip_loads(strips: Strips, rho: float, omega: float, v_air: np.ndarray,
     k = 0.5 * rho * strips.chord
     F = (k * q)[:, None] * (CL[:, None] * (Wn[:, None] * c - Wc[:, None] * nn)
                             + CD[:, None] * (Wc[:, None] * c + Wn[:, None] * nn))
-    pitch_rate = np.einsum("ni,ni->n", z[:, 9:], e1)
-    M = (np.cross(strips.ac[:, None] * c, F)
-         + (k * strips.chord * (strips.cm0 * q * q + PITCH_DAMPING * strips.d34 * q * pitch_rate)
-            )[:, None] * e)
-    return strips.dr[:, None] * np.concatenate([F, M], axis=1)
+    return F, c, e, q, pitch_rate, k
 
 
 def strip_jacobian(strips: Strips, rho: float, omega: float, v_air: np.ndarray) -> np.ndarray:
@@ -283,7 +308,7 @@ def strip_jacobian(strips: Strips, rho: float, omega: float, v_air: np.ndarray) 
     dW = np.zeros((n, 3, 12))
     dW[:, :, 0:3] = -omega * Sz
     dW[:, :, 6:9] = -I3
-    dW[:, :, 9:12] = -d34[:, None, None] * np.cross(e1, c0)[:, :, None] * e1[:, None, :]
+    dW[:, :, 9:12] = -d34[:, None, None] * cross(e1, c0)[:, :, None] * e1[:, None, :]
     # the turning axes, (n, 3, 12): only phi moves them
     dc = np.zeros((n, 3, 12))
     dn = np.zeros((n, 3, 12))
@@ -458,7 +483,7 @@ def _annuli(strips: Strips, tip_radius: float, hub_radius: float
     r = np.hypot(p[:, 0], p[:, 1])
     e_r = np.zeros_like(p)
     e_r[:, :2] = p[:, :2] / np.where(r > 0.0, r, 1.0)[:, None]
-    e_t = np.cross(_EZ, e_r)
+    e_t = cross(_EZ, e_r)
     e1 = strips.axes[2]
     width = strips.dr * np.hypot(e1[:, 0], e1[:, 1])
     r_loss = np.minimum(np.maximum(r, hub_radius + 0.5 * width), tip_radius - 0.5 * width)
@@ -485,7 +510,8 @@ def _force_coefficients(strips: Strips, phi: np.ndarray, e_t: np.ndarray
     with a unit relative wind W = -cos(phi) e_t + sin(phi) e_z (the loads are quadratic in W),
     so the strips' own axes, twist, pitch and polars set them."""
     w = -np.cos(phi)[:, None] * e_t + np.sin(phi)[:, None] * _EZ
-    f = strip_loads(strips, 2.0, 0.0, w)[:, :3] / (strips.chord * strips.dr)[:, None]
+    f = (strips.dr[:, None] * _strip_forces(strips, 2.0, 0.0, w, None)[0]
+         / (strips.chord * strips.dr)[:, None])
     return f[:, 2], np.einsum("ni,ni->n", f, e_t)
 
 
@@ -629,7 +655,7 @@ def rotor_power(strips: Strips, rho: float, omega: float, v_air: np.ndarray,
     if blades is None:
         return None
     f = strip_loads(strips, rho, omega, v_air)
-    torque = float(np.sum(np.cross(strips.position, f[:, :3])[:, 2] + f[:, 5]))
+    torque = float(np.sum(cross(strips.position, f[:, :3])[:, 2] + f[:, 5]))
     return blades * omega * torque
 
 
@@ -768,6 +794,9 @@ class AeroLoads:
     aero: AeroSpec
     tip_radius: float
     hub_radius: float = 0.0
+    _last: dict = field(default_factory=dict, compare=False, repr=False)
+    """The last state's `air` (Newton asks for the loads and the tangent at the same state:
+    the inflow, a BEM solve in wind, is solved once)."""
 
     @classmethod
     def of(cls, spec: BladeSpec, mesh: Mesh) -> AeroLoads:
@@ -785,11 +814,18 @@ class AeroLoads:
             ) -> tuple[Strips, np.ndarray, float | None, float, int]:
         """The strips at a state and the air they see there (`air_velocity`): strips, (n, 3)
         air velocity, inflow ratio, thrust of one blade (N) and iterations of the inflow."""
+        last = self._last
+        if (last and last["omega2"] == omega2 and np.array_equal(last["x"], x)
+                and np.array_equal(last["R"], R)):
+            return last["air"]
         strips = self.strips(x, R)
         omega = float(np.sqrt(max(omega2, 0.0)))
         v, ratio, thrust, its = air_velocity(strips, self.aero, omega, self.tip_radius,
                                              self.hub_radius)
-        return strips, v, ratio, thrust, its
+        result = (strips, v, ratio, thrust, its)
+        last.update(x=np.array(x, dtype=float), R=np.array(R, dtype=float), omega2=omega2,
+                    air=result)
+        return result
 
     def loads(self, x: np.ndarray, R: np.ndarray, omega2: float) -> np.ndarray:
         """(B, n_nodes, 6) the strips' loads on the nodes at every state, hub frame (A9)."""

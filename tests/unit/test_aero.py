@@ -324,3 +324,49 @@ def test_steady_aero_loads_tangent_matches_central_differences(inflow: float | N
     assert np.abs(held.tangent(x, R @ R0, T, omega2) - K).max() <= 1e-12 * scale
     assert np.allclose(held.loads(x[None], (R @ R0)[None], omega2),
                        loads.loads(x[None], (R @ R0)[None], omega2), rtol=1e-12, atol=0.0)
+
+
+def test_cross_is_numpy_cross_to_the_bit():
+    """`model.aero.cross` (the BEM's speed-up, benchmarks/aero_fanplot_bench.py) gives the
+    numbers of np.cross exactly, broadcast as the strips use it."""
+    from bladecli.model.aero import cross
+
+    rng = np.random.default_rng(3)
+    a, b = rng.standard_normal((50, 3)) * 1e3, rng.standard_normal((50, 3))
+    ez = np.array([0.0, 0.0, 1.0])
+    assert np.array_equal(cross(a, b), np.cross(a, b))
+    assert np.array_equal(cross(ez, a), np.cross(ez, a))
+    assert np.array_equal(cross(a, ez), np.cross(a, ez))
+
+
+@pytest.mark.parametrize("frames", [False, True])
+@pytest.mark.parametrize("omega", [0.0, 27.0])
+def test_strip_loads_at_rest_is_the_zero_motion(frames: bool, omega: float):
+    """The loads of the strips at rest in their state (z None, the short path the BEM
+    bisection takes) equal those with the zero motion added, value for value."""
+    strips = _strips(frames)
+    v = np.tile([0.5, -1.0, 3.0], (strips.dr.size, 1))
+    at_rest = strip_loads(strips, 1.2, omega, v)
+    zero = strip_loads(strips, 1.2, omega, v, np.zeros((strips.dr.size, 12)))
+    assert np.array_equal(at_rest, zero)
+
+
+def test_steady_air_of_a_state_is_remembered_not_stale():
+    """`AeroLoads.air` solves the inflow once per state (the loads and the tangent of a Newton
+    step ask for the same state) and again for any other state, even one written into the
+    same array."""
+    from bladecli.model.aero import AeroLoads
+
+    spec = _twisted(None)  # momentum inflow: iterated at every state
+    mesh = build_mesh(spec)
+    n = mesh.n_nodes
+    x = np.stack([mesh.radius, np.zeros(n), 0.3 * mesh.x / 6.0], axis=1)
+    R = np.tile(np.eye(3), (n, 1, 1))
+    loads = AeroLoads.of(spec, mesh)
+    first = loads.air(x, R, 900.0)
+    assert loads.air(x, R, 900.0) is first
+    x[:, 0] *= 1.1  # another state in the same array
+    again = loads.air(x, R, 900.0)
+    fresh = AeroLoads.of(spec, mesh).air(x, R, 900.0)
+    assert again is not first and again[2] == fresh[2] and np.array_equal(again[1], fresh[1])
+    assert again[2] != first[2]
