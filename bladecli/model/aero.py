@@ -794,9 +794,12 @@ class AeroLoads:
     aero: AeroSpec
     tip_radius: float
     hub_radius: float = 0.0
-    _last: dict = field(default_factory=dict, compare=False, repr=False)
+    _last: dict = field(default_factory=dict, init=False, compare=False, repr=False)
     """The last state's `air` (Newton asks for the loads and the tangent at the same state:
-    the inflow, a BEM solve in wind, is solved once)."""
+    the inflow, a BEM solve in wind, is solved once). Not an init field, so that a copy with
+    other strips or air (`dataclasses.replace`, e.g. the perturbed chord of
+    `bladecli.solvers.aero_steady`) starts with a cache of its own: shared, it returned the
+    unperturbed blade's air for the perturbed one."""
 
     @classmethod
     def of(cls, spec: BladeSpec, mesh: Mesh) -> AeroLoads:

@@ -371,3 +371,27 @@ def test_steady_air_of_a_state_is_remembered_not_stale():
     fresh = AeroLoads.of(spec, mesh).air(x, R, 900.0)
     assert again is not first and again[2] == fresh[2] and np.array_equal(again[1], fresh[1])
     assert again[2] != first[2]
+
+
+def test_a_copy_with_other_strips_does_not_share_the_remembered_air():
+    """A copy of `AeroLoads` with other section data (`dataclasses.replace`, as the
+    sensitivities perturb the chord at a fixed state) solves its own inflow: with the cache
+    shared it returned the original blade's, and the aeroelastic sensitivities about the
+    steady state came out 15x too small (d omega/d chord of the hover deck's 1L -0.050
+    against -0.769)."""
+    import dataclasses
+
+    from bladecli.model.aero import AeroLoads
+
+    spec = _twisted(None)
+    mesh = build_mesh(spec)
+    n = mesh.n_nodes
+    x = np.stack([mesh.radius, np.zeros(n), 0.3 * mesh.x / 6.0], axis=1)
+    R = np.tile(np.eye(3), (n, 1, 1))
+    loads = AeroLoads.of(spec, mesh)
+    first = loads.air(x, R, 900.0)
+    wider = dataclasses.replace(
+        loads, template=dataclasses.replace(loads.template, chord=1.2 * loads.template.chord))
+    other = wider.air(x, R, 900.0)
+    assert other is not first and other[2] != first[2]
+    assert loads.air(x, R, 900.0) is first
