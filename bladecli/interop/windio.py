@@ -892,9 +892,9 @@ def windio_parts(
     )
     comments[("rotor", "rpm")] = "from --rpm (WindIO gives no blade speed)"
     comments[("rotor", "root")] = "wind-turbine blade: cantilevered at the hub"
-    notes.append(
-        f"rotor speed {rpm:g} rpm from the command line; root cantilevered; {elements} elements"
-    )
+    mesh_note = ("mesh: auto (element boundaries on the table rows)" if elements is None
+                 else f"{elements} elements")
+    notes.append(f"rotor speed {rpm:g} rpm from the command line; root cantilevered; {mesh_note}")
     header = [
         f"bladecli deck imported from WindIO file {Path(path).name} (component {name})",
         "by `blade import windio`.",

@@ -41,7 +41,8 @@
 #   - root_radius = hub diameter / 2 = 3.97 m
 #   - precone = -cone_angle = -4 deg: windIO's cone_angle is positive away from the tower, the
 #     deck's precone positive toward the angular velocity (downwind); upwind rotor
-#   - rotor speed 7.55 rpm from the command line; root cantilevered; None elements
+#   - rotor speed 7.55 rpm from the command line; root cantilevered; mesh: auto (element
+#     boundaries on the table rows)
 #
 # Units: SI (m, kg, N, s), angles in degrees, rotor speed in rev/min.
 #
