@@ -352,18 +352,26 @@ def test_strip_loads_at_rest_is_the_zero_motion(frames: bool, omega: float):
     assert np.array_equal(at_rest, zero)
 
 
+def _coned_air_loads():
+    """`AeroLoads` of the twisted blade with momentum inflow (iterated at every state), a
+    coned state of its nodes (x, R) and the blade's spec and mesh."""
+    from bladecli.model.aero import AeroLoads
+
+    spec = _twisted(None)
+    mesh = build_mesh(spec)
+    n = mesh.n_nodes
+    x = np.stack([mesh.radius, np.zeros(n), 0.3 * mesh.x / 6.0], axis=1)
+    R = np.tile(np.eye(3), (n, 1, 1))
+    return AeroLoads.of(spec, mesh), x, R, spec, mesh
+
+
 def test_steady_air_of_a_state_is_remembered_not_stale():
     """`AeroLoads.air` solves the inflow once per state (the loads and the tangent of a Newton
     step ask for the same state) and again for any other state, even one written into the
     same array."""
     from bladecli.model.aero import AeroLoads
 
-    spec = _twisted(None)  # momentum inflow: iterated at every state
-    mesh = build_mesh(spec)
-    n = mesh.n_nodes
-    x = np.stack([mesh.radius, np.zeros(n), 0.3 * mesh.x / 6.0], axis=1)
-    R = np.tile(np.eye(3), (n, 1, 1))
-    loads = AeroLoads.of(spec, mesh)
+    loads, x, R, spec, mesh = _coned_air_loads()
     first = loads.air(x, R, 900.0)
     assert loads.air(x, R, 900.0) is first
     x[:, 0] *= 1.1  # another state in the same array
@@ -381,14 +389,7 @@ def test_a_copy_with_other_strips_does_not_share_the_remembered_air():
     against -0.769)."""
     import dataclasses
 
-    from bladecli.model.aero import AeroLoads
-
-    spec = _twisted(None)
-    mesh = build_mesh(spec)
-    n = mesh.n_nodes
-    x = np.stack([mesh.radius, np.zeros(n), 0.3 * mesh.x / 6.0], axis=1)
-    R = np.tile(np.eye(3), (n, 1, 1))
-    loads = AeroLoads.of(spec, mesh)
+    loads, x, R, _, _ = _coned_air_loads()
     first = loads.air(x, R, 900.0)
     wider = dataclasses.replace(
         loads, template=dataclasses.replace(loads.template, chord=1.2 * loads.template.chord))
