@@ -808,17 +808,25 @@ def _iea10_spec(elements: int, axial_factor: float = 1.0) -> BladeSpec:
     return to_spec(deck, elements=elements)
 
 
-def _coned_modes(spec: BladeSpec, fresh: bool = False) -> tuple[np.ndarray, np.ndarray]:
+def _coned_modes(spec: BladeSpec, returned: bool | None = None
+                 ) -> tuple[np.ndarray, np.ndarray]:
     """1F..3F about the steady state and their round-off bounds (`_roundoff` of
-    `bladecli.cases.accuracy`); ``fresh``: with the tangent assembled afresh at the state."""
+    `bladecli.cases.accuracy`): the modal model (its tangent assembled at the state). With
+    ``returned`` not None the model in double only (no extended-precision remainder for the
+    polish), its K from the tangent the steady solve returned (``state.jacobian``, which the
+    steady-state derivatives and the fan plot's tracker use; a hingeless blade) if True, the
+    modal model's own if False."""
     from bladecli.cases.accuracy import _roundoff
-    from bladecli.model.nonlinear import linearize
     from bladecli.units import rpm_to_rad_s
 
     blade = NonlinearBlade.of(spec)
     w = rpm_to_rad_s(spec.rpm)
     state = solve_steady(blade, w)
-    model = linearize(blade, state.q, w**2) if fresh else modal_model(blade, state)
+    model = modal_model(blade, state)
+    if returned is not None:
+        K = blade.local_tangent(state.q, state.jacobian).tocsr() if returned else model.K0
+        model = dataclasses.replace(model, K0=K, K2=sp.csr_matrix(K.shape), K0_low=None,
+                                    K2_low=None)
     result = modes(model, count=3, rpm=spec.rpm)
     return result.frequencies_hz, _roundoff(model, result)
 
@@ -832,8 +840,10 @@ def test_stiff_blade_is_linearised_with_the_tangent_of_the_converged_state(eleme
     0.44340 at 116 and 160 elements, exit 0, bound 2.3e-4) at the meshes where Newton
     returned it. Two references:
 
-    * the tangent assembled afresh at the returned state: the same model up to the reuse
-      tolerance 1e-9 of the section loads, so the frequencies agree to ~1e-9 (1e-8 asserted);
+    * the model with the tangent the solve returned against the one assembled at the state
+      (`modal_model`), both polished in double: the same up to the reuse tolerance 1e-9 of
+      the section loads, so the frequencies agree to ~1e-9 (1e-8 asserted; 4.3e-3 with the
+      stale tangent);
     * the limit EA -> infinity of the same deck with EA, GAy, GAz scaled by 1e-2 and 1e-3,
       f(EA) = f_inf - c/EA + O(1/EA^2) (the axial and shear flexibility enter the bending
       frequencies at first order): f_inf = f_3 + (f_2 - f_3) 10/9, its error the second-order
@@ -844,7 +854,8 @@ def test_stiff_blade_is_linearised_with_the_tangent_of_the_converged_state(eleme
     """
     spec = _iea10_spec(elements)
     f, roundoff = _coned_modes(spec)
-    np.testing.assert_allclose(f, _coned_modes(spec, fresh=True)[0], rtol=1e-8, atol=0.0)
+    np.testing.assert_allclose(_coned_modes(spec, returned=True)[0],
+                               _coned_modes(spec, returned=False)[0], rtol=1e-8, atol=0.0)
     f2 = _coned_modes(_iea10_spec(elements, 1e-2))[0]
     f3 = _coned_modes(_iea10_spec(elements, 1e-3))[0]
     f_inf = f3 + (f2 - f3) * 10.0 / 9.0
